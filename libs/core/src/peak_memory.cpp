@@ -1,0 +1,13 @@
+#include "specquad/core/peak_memory.hpp"
+
+#include <sys/resource.h>
+
+namespace specquad {
+
+std::int64_t peak_memory_bytes() {
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0) return 0;
+  return static_cast<std::int64_t>(usage.ru_maxrss) * 1024;  // Linux reports kilobytes
+}
+
+}  // namespace specquad

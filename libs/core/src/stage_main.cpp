@@ -1,0 +1,66 @@
+#include "specquad/core/stage_main.hpp"
+
+#include <cstdio>
+#include <exception>
+
+#include "specquad/core/errors.hpp"
+#include "specquad/core/log.hpp"
+
+namespace specquad {
+namespace {
+bool g_quiet = false;
+bool g_verbose = false;
+
+std::string shell_quote(const std::string& s) {
+  if (!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ"
+                                        "0123456789_-+=/.,:@%") == std::string::npos)
+    return s;
+  std::string out = "'";
+  for (char c : s) out += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+}  // namespace
+
+void add_common_options(CLI::App& app) {
+  app.add_flag("-q,--quiet", g_quiet, "Print only warnings and errors");
+  app.add_flag("-v,--verbose", g_verbose, "Print detail lines as well as phases");
+  app.set_version_flag("--version", std::string(SPECQUAD_VERSION));
+}
+
+int stage_main(CLI::App& app, int argc, char** argv, const std::function<void()>& body) {
+  const std::string program = app.get_name();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: error: %s (see --help)\n", program.c_str(), e.what());
+    return kExitBadInput;
+  }
+  set_verbosity(g_quiet ? Verbosity::Quiet : (g_verbose ? Verbosity::Verbose : Verbosity::Normal));
+  try {
+    body();
+    return kExitOk;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "%s: error: out of memory\n", program.c_str());
+    return kExitNumerical;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: error: %s\n", program.c_str(), e.what());
+    return exit_code_for(e);
+  }
+}
+
+std::string command_line(int argc, char** argv) {
+  std::string out;
+  for (int i = 0; i < argc; ++i) {
+    if (i) out += ' ';
+    out += shell_quote(argv[i]);
+  }
+  return out;
+}
+
+}  // namespace specquad

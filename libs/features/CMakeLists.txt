@@ -1,0 +1,10 @@
+add_library(specquad_features
+  src/detect_features.cpp
+  src/build_feature_graph.cpp
+  src/read_feature_edges.cpp
+  src/density.cpp
+  src/geodesic_distance.cpp
+  src/refine.cpp)
+target_include_directories(specquad_features PUBLIC include)
+target_link_libraries(specquad_features PUBLIC specquad_mesh specquad_core Eigen3::Eigen)
+specquad_add_lib_tests(features)

@@ -1,0 +1,1 @@
+# Integration tests: run the executables on small meshes (see tests/README.md).
