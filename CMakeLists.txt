@@ -29,6 +29,10 @@ if(SPECQUAD_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   include(CTest)
   include(Catch)
+  # Debian's interpreter, which has python3-jsonschema (a pyenv or venv python may not).
+  if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
 endif()
 

@@ -6,5 +6,6 @@ add_library(specquad_features
   src/geodesic_distance.cpp
   src/refine.cpp)
 target_include_directories(specquad_features PUBLIC include)
-target_link_libraries(specquad_features PUBLIC specquad_mesh specquad_core Eigen3::Eigen)
+target_link_libraries(specquad_features PUBLIC specquad_mesh specquad_core Eigen3::Eigen
+  PRIVATE specquad_store)
 specquad_add_lib_tests(features)

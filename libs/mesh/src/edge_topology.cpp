@@ -6,6 +6,8 @@
 #include <numbers>
 #include <string>
 
+#include <Eigen/Geometry>
+
 #include "specquad/core/errors.hpp"
 
 namespace specquad::mesh {

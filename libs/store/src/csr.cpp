@@ -1,1 +1,104 @@
-// TODO: implementation pending
+#include "specquad/store/csr.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <numeric>
+
+namespace specquad::store {
+namespace {
+
+/// Element `i` of an integer array (int32 or int64) as int64.
+std::int64_t int_at(const NpyArray& a, std::int64_t i) {
+  if (a.dtype == DType::Int64) return a.as<std::int64_t>()[i];
+  return a.as<std::int32_t>()[i];
+}
+
+void check_vector(const NpyArray& a, const std::string& label, const std::string& part,
+                  bool integer) {
+  if (a.shape.size() != 1) throw InvalidInput(label + ": " + part + " is not a 1-d array");
+  if (integer && a.dtype != DType::Int32 && a.dtype != DType::Int64)
+    throw InvalidInput(label + ": " + part + " has dtype " + dtype_name(a.dtype) +
+                       ", expected int32 or int64");
+  if (!integer && a.dtype != DType::Float64)
+    throw InvalidInput(label + ": " + part + " has dtype " + dtype_name(a.dtype) +
+                       ", expected float64");
+}
+
+}  // namespace
+
+std::array<NpyArray, 3> csr_arrays(const SparseMatrix& m) {
+  SparseMatrix c = m;
+  c.makeCompressed();
+  if (c.cols() > std::numeric_limits<std::int32_t>::max())
+    throw InvalidInput("sparse matrix has " + std::to_string(c.cols()) +
+                       " columns, more than int32 indices can address");
+  const std::int64_t rows = c.rows();
+  const std::int64_t nnz = c.nonZeros();
+  std::vector<std::int64_t> indptr(c.outerIndexPtr(), c.outerIndexPtr() + rows + 1);
+  std::vector<std::int32_t> indices(static_cast<std::size_t>(nnz));
+  std::vector<double> data(static_cast<std::size_t>(nnz));
+  std::vector<std::int64_t> order;
+  for (std::int64_t r = 0; r < rows; ++r) {
+    // Eigen keeps inner indices sorted, but sort anyway: SciPy's has_sorted_indices contract.
+    const std::int64_t begin = indptr[r], end = indptr[r + 1];
+    order.resize(static_cast<std::size_t>(end - begin));
+    std::iota(order.begin(), order.end(), begin);
+    std::sort(order.begin(), order.end(), [&](std::int64_t a, std::int64_t b) {
+      return c.innerIndexPtr()[a] < c.innerIndexPtr()[b];
+    });
+    for (std::int64_t k = begin; k < end; ++k) {
+      indices[k] = static_cast<std::int32_t>(c.innerIndexPtr()[order[k - begin]]);
+      data[k] = c.valuePtr()[order[k - begin]];
+    }
+  }
+  return {vector_to_npy(indptr), vector_to_npy(indices), vector_to_npy(data)};
+}
+
+SparseMatrix csr_from_arrays(const NpyArray& indptr, const NpyArray& indices, const NpyArray& data,
+                             std::int64_t rows, std::int64_t cols, const std::string& label) {
+  if (rows < 0 || cols < 0)
+    throw InvalidInput(label + ": negative matrix shape " + std::to_string(rows) + " x " +
+                       std::to_string(cols));
+  check_vector(indptr, label, "indptr", true);
+  check_vector(indices, label, "indices", true);
+  check_vector(data, label, "data", false);
+  if (indptr.shape[0] != rows + 1)
+    throw InvalidInput(label + ": indptr has " + std::to_string(indptr.shape[0]) +
+                       " entries, expected rows + 1 = " + std::to_string(rows + 1));
+  const std::int64_t nnz = indices.shape[0];
+  if (data.shape[0] != nnz)
+    throw InvalidInput(label + ": indices has " + std::to_string(nnz) + " entries but data has " +
+                       std::to_string(data.shape[0]));
+  if (int_at(indptr, 0) != 0) throw InvalidInput(label + ": indptr[0] is not 0");
+  if (int_at(indptr, rows) != nnz)
+    throw InvalidInput(label + ": indptr[" + std::to_string(rows) +
+                       "] = " + std::to_string(int_at(indptr, rows)) + " but there are " +
+                       std::to_string(nnz) + " entries");
+  std::vector<Eigen::Triplet<double, std::int64_t>> triplets;
+  triplets.reserve(static_cast<std::size_t>(nnz));
+  const double* values = data.as<double>();
+  for (std::int64_t r = 0; r < rows; ++r) {
+    const std::int64_t begin = int_at(indptr, r), end = int_at(indptr, r + 1);
+    if (end < begin || end > nnz)
+      throw InvalidInput(label + ": indptr is not monotone at row " + std::to_string(r) + " (" +
+                         std::to_string(begin) + " then " + std::to_string(end) + ")");
+    for (std::int64_t k = begin; k < end; ++k) {
+      const std::int64_t c = int_at(indices, k);
+      if (c < 0 || c >= cols)
+        throw InvalidInput(label + ": column index " + std::to_string(c) + " at entry " +
+                           std::to_string(k) + " (row " + std::to_string(r) +
+                           ") is out of range [0, " + std::to_string(cols) + ")");
+      triplets.emplace_back(r, c, values[k]);
+    }
+  }
+  SparseMatrix m(rows, cols);
+  m.setFromTriplets(triplets.begin(), triplets.end());  // duplicates are summed, as in SciPy
+  m.makeCompressed();
+  return m;
+}
+
+std::array<std::string, 3> csr_file_names(const std::string& name) {
+  return {name + ".indptr.npy", name + ".indices.npy", name + ".data.npy"};
+}
+
+}  // namespace specquad::store

@@ -52,7 +52,8 @@ class StateWriter {
   /// Records an input file (a mesh, a feature-edge file): its path as given and its SHA-256.
   void add_input_file(const std::string& name, const std::filesystem::path& file);
   /// Records an input state: its directory (relative to this state's final location), its stage,
-  /// and the SHA-256 of its manifest. Files read from it are recorded through note_read().
+  /// the SHA-256 of its manifest, and ("files") the SHA-256 of every output file it holds, so that
+  /// verify_inputs() can name an upstream file that changed later.
   void add_input_state(const std::string& name, const StateReader& state);
 
   /// Writes NAME.npy and records it as an output.
@@ -67,7 +68,8 @@ class StateWriter {
   /// record_file()).
   const std::filesystem::path& temp_dir() const { return temp_dir_; }
   /// Records a file already written into temp_dir().
-  void record_file(const std::string& name, const std::string& file_name, const std::string& format);
+  void record_file(const std::string& name, const std::string& file_name,
+                   const std::string& format);
   /// The final location.
   const std::filesystem::path& out_dir() const { return out_dir_; }
 
@@ -77,6 +79,8 @@ class StateWriter {
 
  private:
   void record_output(Json entry);
+  /// Throws std::invalid_argument if `name` or `file_name` is not a plain name or already used.
+  void check_new_output(const std::string& name, const std::string& file_name) const;
   void maybe_fault(const std::string& name) const;
 
   std::filesystem::path out_dir_;

@@ -1,0 +1,76 @@
+// build-operators: prep state -> ops state (L_r, mass, frames, derivative stencils, B and C).
+// See PIPELINE.md ("Stages") and docs/DESIGN.md ("The ops state").
+
+#include <CLI/CLI.hpp>
+
+#include "ops_state.hpp"
+#include "specquad/core/log.hpp"
+#include "specquad/core/stage_main.hpp"
+
+using namespace specquad;
+
+namespace {
+
+struct Paths {
+  std::string in, out;
+};
+
+void add_options(CLI::App& app, Paths& p, operators::OperatorOptions& o) {
+  app.add_option("--in", p.in, "Input prep state (from prep-features)")->required();
+  app.add_option("--out", p.out, "Output ops state directory (written atomically)")->required();
+  app.add_option("--max-stencil-condition", o.stencil.max_condition,
+                 "Refit a vertex's quadratic on one more ring when the condition number of its "
+                 "scaled design matrix exceeds this")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1e12));
+  app.add_option("--max-stencil-rings", o.stencil.max_rings,
+                 "Largest neighbourhood (in rings) a stencil may grow to")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 8));
+  app.add_option("--dependence-tolerance", o.constraints.dependence_tolerance,
+                 "Drop a constraint row whose unit-normalised distance to the span of the rows "
+                 "kept before it is below this")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.5));
+}
+
+void run(const Paths& p, const operators::OperatorOptions& o, const std::string& command) {
+  PhaseTimer timer("build-operators");
+  timer.start("read prep state");
+  const store::StateReader prep(p.in);
+  if (prep.stage() != "prep-features")
+    throw InvalidInput(p.in + ": is a " + prep.stage() + " state, expected prep-features");
+  const operators::OperatorInput in = operators::read_prep_state(prep);
+  const double lambda = prep.metrics().at("lambda").get<double>();
+  const operators::Operators ops = operators::build_operators(in, o, &timer);
+
+  store::StateWriter state(p.out, "build-operators");
+  state.timer() = timer;
+  state.timer().start("write state");
+  state.set_command(command);
+  state.parameters() = operators::parameters_json(o);
+  state.add_input_state("prep", prep);
+  operators::write_ops_state(ops, in, lambda, state);
+  state.timer().stop();
+  const auto& m = state.metrics();
+  log_info("build-operators: " + std::to_string(m["n_constraints"].get<long>()) +
+           " constraints (" + std::to_string(m["n_dropped_constraints"].get<long>()) +
+           " dependent dropped), " + std::to_string(m["n_enlarged_stencils"].get<long>()) +
+           " stencils enlarged");
+  state.commit();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"build-operators: the density-modulated cotangent Laplacian L_r (paper eq. 8) and "
+               "its lumped mass, local frames and charts, derivative stencils D_u D_v D_uu D_uv "
+               "D_vv from local quadratic fits (eq. 9), and the curve constraints B f = C "
+               "(eqs. 10-11) from a prep state. Writes an ops state.",
+               "build-operators"};
+  Paths paths;
+  operators::OperatorOptions options;
+  add_options(app, paths, options);
+  add_common_options(app);
+  return stage_main(app, argc, argv, [&] { run(paths, options, command_line(argc, argv)); });
+}

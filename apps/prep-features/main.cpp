@@ -1,0 +1,102 @@
+// prep-features: input mesh -> prep state (normalised mesh, curves, corners, density, lambda).
+// See PIPELINE.md ("Stages") and docs/DESIGN.md ("The prep state").
+
+#include <CLI/CLI.hpp>
+
+#include "prep_state.hpp"
+#include "specquad/core/log.hpp"
+#include "specquad/core/stage_main.hpp"
+#include "specquad/features/feature_graph.hpp"
+#include "specquad/mesh/mesh_io.hpp"
+
+using namespace specquad;
+
+namespace {
+
+struct Paths {
+  std::string mesh, out, features;
+};
+
+void add_options(CLI::App& app, Paths& p, prep::PrepOptions& o) {
+  app.add_option("--mesh", p.mesh, "Input surface mesh: .obj, .off, .ply (ascii/binary), .stl")
+      ->required();
+  app.add_option("--out", p.out, "Output state directory (written atomically)")->required();
+  app.add_option("--features", p.features,
+                 "Extra feature edges: lines 'i j' of 0-based input vertex indices, '#' comments");
+  app.add_option("--feature-angle", o.feature_angle,
+                 "Sharp-edge threshold: angle between adjacent face normals, degrees; 0 disables")
+      ->capture_default_str();
+  app.add_option("--corner-angle", o.corner_angle,
+                 "A curve vertex turning by more than this is a corner, degrees")
+      ->capture_default_str();
+  app.add_option("--min-fragment-length", o.min_fragment_length,
+                 "Drop isolated feature fragments shorter than this, normalised units ([-1,1]^3)")
+      ->capture_default_str();
+  app.add_option("--density", o.density,
+                 "Density r (quad edge ~ 1/sqrt(r)): uniform | file:PATH | "
+                 "featuredist:ALPHA[,SIGMA] (r = 1 + ALPHA exp(-d/SIGMA), SIGMA default 0.1) | "
+                 "sizing:PATH (target edge length h per vertex, r = 1/h^2)")
+      ->capture_default_str();
+  app.add_option("--lambda", o.lambda, "Wave number lambda (negative); quad edge ~ pi/sqrt(-lambda r)");
+  app.add_option("--target-quads", o.target_quads,
+                 "Target quad count N instead of --lambda: lambda = -N pi^2 / integral(r dA). "
+                 "Default when neither is given: input faces / 25, clamped to [50, 50000]");
+  app.add_option("--refine", o.refine,
+                 "auto: split edges longer than mu*pi/sqrt(-lambda r) (longest-edge bisection); none")
+      ->capture_default_str();
+  app.add_option("--refine-mu", o.refine_mu, "mu of the refinement threshold")
+      ->capture_default_str();
+  app.add_option("--max-vertices", o.max_vertices, "Refuse to refine beyond this many vertices")
+      ->capture_default_str();
+  app.add_flag("--repair", o.repair,
+               "Repair what can be repaired without guessing: merge coincident vertices, drop "
+               "degenerate and duplicate faces, orient consistently (listed in the manifest)");
+}
+
+void print_summary(const store::Json& m) {
+  log_info("prep-features: " + std::to_string(m["n_vertices"].get<long>()) + " vertices, " +
+           std::to_string(m["n_faces"].get<long>()) + " faces, " +
+           std::to_string(m["n_feature_curves"].get<long>()) + " curves, " +
+           std::to_string(m["n_corners"].get<long>()) + " corners, lambda " +
+           std::to_string(m["lambda"].get<double>()));
+}
+
+void run(const Paths& p, const prep::PrepOptions& o, const std::string& command) {
+  prep::validate(o);
+  PhaseTimer timer("prep-features");
+  timer.start("read mesh");
+  const mesh::PolygonSoup soup = mesh::read_polygon_soup(p.mesh);
+  std::vector<std::array<int, 2>> user_edges;
+  if (!p.features.empty())
+    user_edges = features::read_feature_edges(p.features, static_cast<int>(soup.points.size()));
+  prep::PreparedSurface s = prep::prepare_surface(soup, p.mesh, user_edges, o, &timer);
+  for (const auto& w : s.clean_report.warnings) log_warning(p.mesh + ": " + w);
+
+  store::StateWriter state(p.out, "prep-features");
+  state.timer() = timer;
+  state.timer().start("write state");
+  state.set_command(command);
+  state.parameters() = prep::parameters_json(o, p.mesh, p.features);
+  state.add_input_file("mesh", p.mesh);
+  if (!p.features.empty()) state.add_input_file("features", p.features);
+  const features::DensitySpec spec = features::parse_density_spec(o.density);
+  if (!spec.path.empty()) state.add_input_file("density", spec.path);
+  prep::write_prep_state(s, state);
+  state.timer().stop();
+  print_summary(state.metrics());
+  state.commit();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"prep-features: validate and normalise a surface mesh, find its boundary and "
+               "feature curves and corners, evaluate the density r, choose lambda, and refine the "
+               "mesh where it is too coarse for the target quad size. Writes a prep state.",
+               "prep-features"};
+  Paths paths;
+  prep::PrepOptions options;
+  add_options(app, paths, options);
+  add_common_options(app);
+  return stage_main(app, argc, argv, [&] { run(paths, options, command_line(argc, argv)); });
+}

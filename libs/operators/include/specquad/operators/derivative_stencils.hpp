@@ -1,0 +1,60 @@
+#pragma once
+// First and second derivatives at each vertex as sparse linear combinations of vertex values,
+// from least-squares quadratic fits on the vertex's local chart (paper eq. 9).
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "specquad/operators/cotangent_laplacian.hpp"
+#include "specquad/operators/local_chart.hpp"
+
+namespace specquad::operators {
+
+/// Coefficients of f~(u,v) = (a_uu u^2 + 2 a_uv uv + a_vv v^2)/2 + a_u u + a_v v + a_c as rows
+/// over the chart's vertices: a_k = coefficients.row(k) . f(chart.vertices).
+/// Row order: uu, uv, vv, u, v, c. Units: 1/length^2 for second, 1/length for first derivatives.
+struct QuadraticFit {
+  Eigen::Matrix<double, 6, Eigen::Dynamic> coefficients;
+  double condition = 0.0;  ///< condition number of the scaled design matrix (inf if rank < 6)
+};
+
+enum QuadraticTerm { kUU = 0, kUV = 1, kVV = 2, kU = 3, kV = 4, kC = 5 };
+
+/// The least-squares quadratic through the chart's points. Coordinates are scaled by the chart's
+/// radius before the fit so the condition number does not depend on the mesh's units.
+QuadraticFit fit_quadratic(const LocalChart& chart);
+
+/// Options of the stencil computation (build-operators flags).
+struct StencilOptions {
+  /// A fit whose scaled design matrix has a larger condition number is redone on one more ring.
+  double max_condition = 1e4;  ///< --max-stencil-condition
+  int max_rings = 4;           ///< never grow a neighbourhood beyond this many rings
+};
+
+/// Stencils of every vertex, in that vertex's chart frame (rows = vertices).
+struct DerivativeStencils {
+  SparseMatrix Du, Dv, Duu, Duv, Dvv;  ///< each #V x #V
+  std::vector<LocalChart> charts;      ///< the chart each vertex's fit used
+  int n_enlarged = 0;                  ///< fits redone on a larger neighbourhood
+  int n_ill_conditioned = 0;           ///< fits still above max_condition at max_rings
+  double max_condition = 0.0;          ///< largest condition number of a fit that was kept
+};
+
+/// Per vertex: whether it lies on a boundary/feature curve (two-ring neighbourhood, paper's
+/// "diameter-2") and how its one-ring angles are scaled.
+struct VertexRole {
+  bool on_curve = false;
+  AngleScaling scaling = AngleScaling::FullTurn;
+};
+
+/// Computes all stencils. V (#V x 3), F (#F x 3), fans from vertex_fans(V, F), roles (#V).
+/// Throws SolverError naming the vertex if a fit is impossible even at max_rings (fewer than 6
+/// points or rank < 6).
+DerivativeStencils derivative_stencils(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                                       const std::vector<VertexFan>& fans,
+                                       const std::vector<VertexRole>& roles,
+                                       const StencilOptions& options);
+
+}  // namespace specquad::operators

@@ -1,0 +1,112 @@
+#include <catch2/catch.hpp>
+
+#include <Eigen/SVD>
+
+#include "planar_grid.hpp"
+#include "specquad/operators/build_operators.hpp"
+
+using namespace specquad;
+
+namespace {
+
+/// q(x,y) = c0 x^2 + c1 xy + c2 y^2 + c3 x + c4 y + c5 and its derivatives in a vertex's frame.
+struct Quadratic {
+  double c[6] = {0.7, -1.3, 0.4, 2.1, -0.6, 0.25};
+  double operator()(double x, double y) const {
+    return c[0] * x * x + c[1] * x * y + c[2] * y * y + c[3] * x + c[4] * y + c[5];
+  }
+  Eigen::Vector2d gradient(double x, double y) const {
+    return {2 * c[0] * x + c[1] * y + c[3], c[1] * x + 2 * c[2] * y + c[4]};
+  }
+  Eigen::Matrix2d hessian() const {
+    Eigen::Matrix2d H;
+    H << 2 * c[0], c[1], c[1], 2 * c[2];
+    return H;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("stencils are exact for quadratics on planar meshes at every kind of vertex") {
+  const auto g = test::planar_grid(10, 0.22);
+  operators::OperatorInput in;
+  in.V = g.V;
+  in.F = g.F;
+  in.r = Eigen::VectorXd::Ones(g.V.rows());
+  test::grid_curves(g, in.curves.curve_edges, in.curves.corners);
+  const auto ops = operators::build_operators(in, {});
+  const Quadratic q;
+  Eigen::VectorXd f(g.V.rows());
+  for (int v = 0; v < f.size(); ++v) f(v) = q(g.V(v, 0), g.V(v, 1));
+  const Eigen::VectorXd fu = ops.stencils.Du * f, fv = ops.stencils.Dv * f;
+  const Eigen::VectorXd fuu = ops.stencils.Duu * f, fuv = ops.stencils.Duv * f,
+                        fvv = ops.stencils.Dvv * f;
+  int checked_corners = 0, checked_boundary = 0;
+  for (int v = 0; v < f.size(); ++v) {
+    // The chart frame in the plane: e_u, e_v as 2D vectors.
+    Eigen::Matrix2d R;
+    R.col(0) = ops.frames.row(v).segment<2>(0).transpose();
+    R.col(1) = ops.frames.row(v).segment<2>(3).transpose();
+    const Eigen::Vector2d grad = R.transpose() * q.gradient(g.V(v, 0), g.V(v, 1));
+    const Eigen::Matrix2d H = R.transpose() * q.hessian() * R;
+    INFO("vertex " << v << " rings " << ops.stencil_rings(v) << " scale " << ops.angle_scale(v));
+    CHECK(std::abs(fu(v) - grad(0)) < 1e-10);
+    CHECK(std::abs(fv(v) - grad(1)) < 1e-10);
+    CHECK(std::abs(fuu(v) - H(0, 0)) < 1e-9);
+    CHECK(std::abs(fuv(v) - H(0, 1)) < 1e-9);
+    CHECK(std::abs(fvv(v) - H(1, 1)) < 1e-9);
+    const double x = g.V(v, 0), y = g.V(v, 1);
+    if (std::abs(std::abs(x) - 1) < 1e-15 && std::abs(std::abs(y) - 1) < 1e-15) ++checked_corners;
+    else if (std::abs(std::abs(x) - 1) < 1e-15 || std::abs(std::abs(y) - 1) < 1e-15) ++checked_boundary;
+  }
+  CHECK(checked_corners == 4);
+  CHECK(checked_boundary == 4 * 9);
+}
+
+TEST_CASE("curve constraints: two rows per curve vertex, gradient and both normals at corners") {
+  const auto g = test::planar_grid(8, 0.2);
+  operators::OperatorInput in;
+  in.V = g.V;
+  in.F = g.F;
+  in.r = Eigen::VectorXd::Ones(g.V.rows());
+  test::grid_curves(g, in.curves.curve_edges, in.curves.corners);
+  const auto ops = operators::build_operators(in, {});
+  const auto& c = ops.constraints;
+  // 28 non-corner boundary vertices x 2 rows + 4 corners x (2 slope + 2 curvature) rows.
+  CHECK(c.n_candidate_rows == 28 * 2 + 4 * 4);
+  // On so coarse a grid (81 unknowns for 72 rows) the 2-ring stencils make a few rows genuinely
+  // dependent; what is kept must have full row rank, well above the tolerance.
+  CHECK(c.n_dropped <= 2);
+  CHECK(c.B.rows() == c.n_candidate_rows - c.n_dropped);
+  Eigen::MatrixXd dense = Eigen::MatrixXd(Eigen::SparseMatrix<double>(c.B));
+  for (int k = 0; k < dense.rows(); ++k) dense.row(k).normalize();
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(dense).singularValues();
+  CHECK(sv(sv.size() - 1) > 1e-5);
+  // On the edges x = +-1 the normal is +-x: f = x^2/2 has d2f/dn2 = 1 there, and f = y has
+  // df/dn = 0, so those rows hold exactly (the stencils are exact for quadratics).
+  const Eigen::VectorXd curv = c.B * Eigen::VectorXd(0.5 * g.V.col(0).array().square()) - c.C;
+  const Eigen::VectorXd slope = c.B * Eigen::VectorXd(g.V.col(1)) - c.C;
+  int checked = 0;
+  for (int k = 0; k < c.B.rows(); ++k) {
+    const int v = c.vertex[k];
+    const bool on_x_edge = std::abs(std::abs(g.V(v, 0)) - 1) < 1e-15;
+    const bool on_y_edge = std::abs(std::abs(g.V(v, 1)) - 1) < 1e-15;
+    if (!on_x_edge || on_y_edge) continue;
+    ++checked;
+    if (c.kind[k] == operators::ConstraintKind::NormalCurvature) CHECK(std::abs(curv(k)) < 1e-9);
+    if (c.kind[k] == operators::ConstraintKind::NormalSlope) CHECK(std::abs(slope(k)) < 1e-9);
+  }
+  CHECK(checked >= 2 * 2 * 7 - c.n_dropped);
+}
+
+TEST_CASE("duplicate constraint rows are detected and dropped") {
+  operators::SparseMatrix B(4, 5);
+  std::vector<Eigen::Triplet<double, std::int64_t>> t = {
+      {0, 0, 1.0}, {0, 1, 2.0}, {1, 2, 1.0}, {2, 0, 2.0}, {2, 1, 4.0}, {3, 3, 1.0}, {3, 4, 1e-3}};
+  B.setFromTriplets(t.begin(), t.end());
+  const auto keep = operators::independent_rows(B, 1e-9);
+  CHECK(keep.size() == 3);
+  // Rows 0 and 2 are parallel: exactly one of them survives, 1 and 3 always do.
+  CHECK(std::count(keep.begin(), keep.end(), 1) == 1);
+  CHECK(std::count(keep.begin(), keep.end(), 3) == 1);
+}

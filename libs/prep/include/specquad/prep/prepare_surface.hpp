@@ -1,0 +1,75 @@
+#pragma once
+// The prep-features stage as a library call: clean the input, normalise it into [-1,1]^3, find
+// boundary and feature curves, evaluate the density r, choose lambda, and refine the mesh where it
+// is too coarse for the target quad size. No files are read here except the density or sizing file
+// a density spec names.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "specquad/core/phase_timer.hpp"
+#include "specquad/features/density.hpp"
+#include "specquad/features/feature_graph.hpp"
+#include "specquad/features/refine.hpp"
+#include "specquad/mesh/clean_mesh.hpp"
+#include "specquad/mesh/normalise.hpp"
+
+namespace specquad::prep {
+
+/// Options of prep-features; every field is a flag of the same name (underscores for dashes)
+/// and a key of the manifest's "parameters".
+struct PrepOptions {
+  bool repair = false;                   ///< --repair
+  double feature_angle = 30.0;           ///< --feature-angle, degrees; 0 disables
+  double corner_angle = 40.0;            ///< --corner-angle, degrees
+  double min_fragment_length = 0.05;     ///< --min-fragment-length, normalised units
+  std::string density = "uniform";       ///< --density spec (features::parse_density_spec)
+  std::optional<double> lambda;          ///< --lambda, negative
+  std::optional<double> target_quads;    ///< --target-quads, positive
+  std::string refine = "auto";           ///< --refine auto|none
+  double refine_mu = 0.25;               ///< --refine-mu
+  std::int64_t max_vertices = 4'000'000; ///< --max-vertices, refinement limit
+};
+
+/// Checks ranges and combinations (lambda < 0, target_quads > 0, not both, angles in [0,180),
+/// mu in (0, 10], refine in {auto, none}); throws InvalidInput naming the option.
+void validate(const PrepOptions& options);
+
+/// The default quad count when neither lambda nor target_quads is given: n_faces / 25 rounded,
+/// clamped to [50, 50000] (about four input edges per quad edge, so little refinement).
+double default_target_quads(int n_input_faces);
+
+/// Everything prep-features writes.
+struct PreparedSurface {
+  mesh::CleanMeshReport clean_report;
+  mesh::NormalisingTransform transform;  ///< input -> normalised
+  Eigen::MatrixXd V;                     ///< #V x 3, normalised coordinates (after refinement)
+  Eigen::MatrixXi F;                     ///< #F x 3
+  Eigen::VectorXd r;                     ///< #V density, min 1
+  Eigen::VectorXi input_vertex;          ///< #V: input file index, or -1 for refinement vertices
+  features::FeatureGraph features;       ///< on the refined mesh
+  features::FeatureReport feature_report;
+  double lambda = 0.0;                   ///< the wave number used by later stages
+  std::string lambda_source;             ///< "lambda", "target-quads" or "default"
+  double target_quads = 0.0;             ///< the quad count lambda corresponds to
+  double density_scale = 1.0;            ///< factor applied so min r = 1
+  double density_integral = 0.0;         ///< integral of r dA on the normalised surface
+  int n_input_vertices = 0;              ///< vertices in the input file
+  int refined_from_vertices = 0;         ///< #V before refinement (after cleaning)
+  int refined_from_faces = 0;
+  std::int64_t n_refine_splits = 0;
+  double min_angle_before_deg = 0.0;     ///< smallest triangle angle before refinement
+  double min_angle_deg = 0.0;            ///< and after
+};
+
+/// Runs the stage on a polygon soup read from `label` (used in messages). `user_edges` are the
+/// --features pairs in input vertex numbering. Phases are timed into `timer` if given.
+PreparedSurface prepare_surface(const mesh::PolygonSoup& soup, const std::string& label,
+                                const std::vector<std::array<int, 2>>& user_edges,
+                                const PrepOptions& options, PhaseTimer* timer = nullptr);
+
+}  // namespace specquad::prep

@@ -1,0 +1,153 @@
+#include "specquad/prep/prepare_surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "specquad/core/errors.hpp"
+#include "specquad/core/log.hpp"
+#include "specquad/mesh/edge_topology.hpp"
+
+namespace specquad::prep {
+namespace {
+
+std::string number(double x) {
+  std::ostringstream s;
+  s << x;
+  return s.str();
+}
+
+void start(PhaseTimer* timer, const std::string& phase) {
+  if (timer) timer->start(phase);
+}
+
+/// User feature pairs from input numbering to clean-mesh numbering.
+std::vector<std::array<int, 2>> map_user_edges(const std::vector<std::array<int, 2>>& edges,
+                                               const Eigen::VectorXi& vertex_of_input) {
+  std::vector<std::array<int, 2>> out;
+  out.reserve(edges.size());
+  for (const auto& [i, j] : edges) {
+    for (int v : {i, j})
+      if (v < 0 || v >= vertex_of_input.size() || vertex_of_input(v) < 0)
+        throw InvalidInput("--features: input vertex " + std::to_string(v) +
+                           " is not a vertex of the cleaned mesh (unreferenced or out of range)");
+    out.push_back({vertex_of_input(i), vertex_of_input(j)});
+  }
+  return out;
+}
+
+/// lambda from the options, or from a target quad count (given or default).
+void choose_lambda(const PrepOptions& o, int n_input_faces, PreparedSurface& s) {
+  s.density_integral = features::density_integral(s.V, s.F, s.r);
+  if (o.lambda) {
+    s.lambda = *o.lambda;
+    s.lambda_source = "lambda";
+    s.target_quads = -s.lambda * s.density_integral / (std::numbers::pi * std::numbers::pi);
+    return;
+  }
+  s.target_quads = o.target_quads ? *o.target_quads : default_target_quads(n_input_faces);
+  s.lambda_source = o.target_quads ? "target-quads" : "default";
+  s.lambda = features::lambda_for_target_quads(s.target_quads, s.V, s.F, s.r);
+}
+
+void refine(const PrepOptions& o, PreparedSurface& s) {
+  s.refined_from_vertices = static_cast<int>(s.V.rows());
+  s.refined_from_faces = static_cast<int>(s.F.rows());
+  s.min_angle_before_deg = mesh::min_triangle_angle_deg(s.V, s.F);
+  if (o.refine == "none") {
+    s.min_angle_deg = s.min_angle_before_deg;
+    return;
+  }
+  features::RefineOptions ro;
+  ro.mu = o.refine_mu;
+  ro.max_vertices = o.max_vertices;
+  features::RefineResult rr =
+      features::refine_for_wavelength(s.V, s.F, s.r, s.features, s.lambda, ro);
+  s.n_refine_splits = rr.n_splits;
+  if (rr.n_splits == 0) {
+    s.min_angle_deg = s.min_angle_before_deg;
+    return;
+  }
+  const Eigen::Index n_old = s.V.rows();
+  s.V = std::move(rr.V);
+  s.F = std::move(rr.F);
+  s.r = std::move(rr.r);
+  Eigen::VectorXi input_vertex = Eigen::VectorXi::Constant(s.V.rows(), -1);
+  input_vertex.head(n_old) = s.input_vertex;
+  s.input_vertex = std::move(input_vertex);
+  // Old corners stay corners; new vertices sit at the midpoints of straight curve edges.
+  const features::FeatureGraph old = std::move(s.features);
+  s.features = features::build_feature_graph(s.V, s.F, rr.curve_edges, rr.edge_kind, old.corners,
+                                             o.corner_angle);
+  s.min_angle_deg = mesh::min_triangle_angle_deg(s.V, s.F);
+}
+
+}  // namespace
+
+void validate(const PrepOptions& o) {
+  if (o.lambda && o.target_quads)
+    throw InvalidInput("--lambda and --target-quads are alternatives: give one of them");
+  if (o.lambda && !(*o.lambda < 0.0 && std::isfinite(*o.lambda)))
+    throw InvalidInput("--lambda " + number(*o.lambda) + ": must be negative (e.g. -2000)");
+  if (o.target_quads && !(*o.target_quads >= 1.0 && std::isfinite(*o.target_quads)))
+    throw InvalidInput("--target-quads " + number(*o.target_quads) + ": must be at least 1");
+  if (!(o.feature_angle >= 0.0 && o.feature_angle < 180.0))
+    throw InvalidInput("--feature-angle " + number(o.feature_angle) +
+                       ": must be in [0, 180) degrees (0 disables)");
+  if (!(o.corner_angle > 0.0 && o.corner_angle < 180.0))
+    throw InvalidInput("--corner-angle " + number(o.corner_angle) +
+                       ": must be in (0, 180) degrees");
+  if (!(o.min_fragment_length >= 0.0 && std::isfinite(o.min_fragment_length)))
+    throw InvalidInput("--min-fragment-length " + number(o.min_fragment_length) +
+                       ": must be >= 0 (normalised units)");
+  if (o.refine != "auto" && o.refine != "none")
+    throw InvalidInput("--refine '" + o.refine + "': must be auto or none");
+  if (!(o.refine_mu > 0.0 && o.refine_mu <= 10.0))
+    throw InvalidInput("--refine-mu " + number(o.refine_mu) + ": must be in (0, 10]");
+  if (o.max_vertices < 3) throw InvalidInput("--max-vertices must be at least 3");
+  features::parse_density_spec(o.density);  // throws on a bad spec
+}
+
+double default_target_quads(int n_input_faces) {
+  return std::clamp(std::round(n_input_faces / 25.0), 50.0, 50000.0);
+}
+
+PreparedSurface prepare_surface(const mesh::PolygonSoup& soup, const std::string& label,
+                                const std::vector<std::array<int, 2>>& user_edges,
+                                const PrepOptions& o, PhaseTimer* timer) {
+  validate(o);
+  PreparedSurface s;
+  s.n_input_vertices = static_cast<int>(soup.points.size());
+
+  start(timer, "validate mesh");
+  mesh::CleanMeshOptions co;
+  co.repair = o.repair;
+  mesh::CleanMesh clean = mesh::clean_mesh(soup, co, label);
+  s.clean_report = clean.report;
+  s.transform = mesh::fit_unit_box(clean.V);
+  s.V = mesh::normalise(s.transform, clean.V);
+  s.F = clean.F;
+  s.input_vertex = clean.input_vertex;
+
+  start(timer, "feature curves");
+  features::FeatureOptions fo;
+  fo.feature_angle_deg = o.feature_angle;
+  fo.corner_angle_deg = o.corner_angle;
+  fo.min_fragment_length = o.min_fragment_length;
+  fo.user_edges = map_user_edges(user_edges, clean.vertex_of_input);
+  s.features = features::detect_features(s.V, s.F, fo, &s.feature_report);
+
+  start(timer, "density");
+  const features::DensitySpec spec = features::parse_density_spec(o.density);
+  s.r = features::evaluate_density(spec, s.V, s.F, s.features, s.input_vertex, s.n_input_vertices);
+  s.density_scale = features::scale_to_unit_min(s.r);
+  choose_lambda(o, static_cast<int>(clean.F.rows()), s);
+
+  start(timer, "refine");
+  refine(o, s);
+  if (timer) timer->stop();
+  return s;
+}
+
+}  // namespace specquad::prep

@@ -1,0 +1,137 @@
+// The eigen mode: on a surface with neither boundary nor feature curves there is nothing to
+// align to, and the QE is the Laplace eigenfunction (Dong et al. 2006) of
+//   W f = mu M f,   W the cot stiffness (negative semi-definite), M = diag(mass),
+// whose eigenvalue mu is nearest lambda. With A = -W and B = M (positive semi-definite and
+// positive definite), Spectra's shift-invert mode with sigma = -lambda finds the eigenvalues
+// -mu of A x = -mu B x nearest sigma from a CHOLMOD LDL^T of A - sigma B (indefinite, so
+// simplicial and unpivoted; a zero pivot is retried with a slightly moved shift).
+
+#include <Spectra/SymGEigsShiftSolver.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "qe_detail.hpp"
+#include "specquad/core/errors.hpp"
+
+namespace specquad::qe::detail {
+namespace {
+
+/// Eigenpairs computed around sigma; the one nearest is used.
+constexpr Eigen::Index kWantedEigenpairs = 4;
+constexpr Eigen::Index kLanczosVectors = 24;
+constexpr double kEigenTolerance = 1e-12;
+constexpr int kMaxRestarts = 1000;
+/// Relative move of the shift after a zero pivot.
+constexpr double kShiftNudge = 1e-7;
+
+/// y = (A - sigma B)^-1 x, A = -W, B = diag(mass): Spectra's OpType for shift-invert.
+class ShiftInvertOp {
+ public:
+  using Scalar = double;
+
+  ShiftInvertOp(const SparseMatrix& W, const Eigen::VectorXd& mass)
+      : minus_w_(to_csc(-W)), mass_(mass), factor_(CholmodFactor::Method::SimplicialLDLT) {}
+
+  Eigen::Index rows() const { return minus_w_.rows(); }
+  Eigen::Index cols() const { return minus_w_.rows(); }
+
+  /// Factorises A - sigma B; on a zero pivot retries once with sigma moved by kShiftNudge.
+  void set_shift(double sigma) {
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      factorize(sigma);
+    } catch (const SolverError&) {
+      factorize(sigma * (1.0 + kShiftNudge) + kShiftNudge);
+    }
+    factor_seconds_ += seconds_since(start);
+  }
+
+  void perform_op(const double* x_in, double* y_out) const {
+    const Eigen::Map<const Eigen::VectorXd> x(x_in, rows());
+    Eigen::Map<Eigen::VectorXd>(y_out, rows()) = factor_.solve(x);
+  }
+
+  double factor_seconds() const { return factor_seconds_; }
+  const CholmodFactor& factor() const { return factor_; }
+
+ private:
+  void factorize(double sigma) {
+    CscMatrix shifted = minus_w_;
+    for (Eigen::Index j = 0; j < shifted.cols(); ++j) shifted.coeffRef(j, j) -= sigma * mass_[j];
+    shifted.makeCompressed();
+    factor_.factorize(shifted, "A - sigma M = -W + lambda M");
+  }
+
+  CscMatrix minus_w_;
+  Eigen::VectorXd mass_;
+  CholmodFactor factor_;
+  double factor_seconds_ = 0.0;
+};
+
+/// y = diag(mass) x: Spectra's BOpType.
+class MassOp {
+ public:
+  using Scalar = double;
+  explicit MassOp(const Eigen::VectorXd& mass) : mass_(mass) {}
+  Eigen::Index rows() const { return mass_.size(); }
+  Eigen::Index cols() const { return mass_.size(); }
+  void perform_op(const double* x_in, double* y_out) const {
+    const Eigen::Map<const Eigen::VectorXd> x(x_in, rows());
+    Eigen::Map<Eigen::VectorXd>(y_out, rows()) = mass_.cwiseProduct(x);
+  }
+
+ private:
+  Eigen::VectorXd mass_;
+};
+
+/// Unit M-norm; the entry of largest magnitude (the first, on ties) positive.
+Eigen::VectorXd normalised(Eigen::VectorXd f, const Eigen::VectorXd& mass) {
+  f /= std::sqrt(f.dot(mass.cwiseProduct(f)));
+  Eigen::Index largest = 0;
+  for (Eigen::Index i = 1; i < f.size(); ++i)
+    if (std::abs(f[i]) > std::abs(f[largest])) largest = i;
+  if (f[largest] < 0.0) f = -f;
+  return f;
+}
+
+}  // namespace
+
+QeResult solve_eigen_mode(const QeProblem& problem) {
+  QeResult result;
+  const Eigen::Index n = problem.W.rows();
+  const double sigma = -problem.lambda;
+  ShiftInvertOp op(problem.W, problem.mass);
+  MassOp mass_op(problem.mass);
+  const Eigen::Index nev = std::min<Eigen::Index>(kWantedEigenpairs, n - 2);
+  const Eigen::Index ncv = std::min<Eigen::Index>(n, std::max(kLanczosVectors, 2 * nev + 1));
+
+  const auto start = std::chrono::steady_clock::now();
+  Spectra::SymGEigsShiftSolver<ShiftInvertOp, MassOp, Spectra::GEigsMode::ShiftInvert> eigs(
+      op, mass_op, nev, ncv, sigma);  // factorises A - sigma B
+  eigs.init();
+  const Eigen::Index n_converged =
+      eigs.compute(Spectra::SortRule::LargestMagn, kMaxRestarts, kEigenTolerance);
+  if (n_converged < 1)
+    throw SolverError("eigen mode: Spectra's shift-invert Lanczos found no eigenpair near mu = " +
+                      short_number(problem.lambda) + " after " +
+                      std::to_string(eigs.num_iterations()) +
+                      " restarts; change --lambda slightly or check W and mass");
+  const Eigen::VectorXd values = eigs.eigenvalues();  // of A = -W: -mu
+  const Eigen::MatrixXd vectors = eigs.eigenvectors();
+  Eigen::Index nearest = 0;
+  for (Eigen::Index k = 1; k < values.size(); ++k)
+    if (std::abs(values[k] - sigma) < std::abs(values[nearest] - sigma)) nearest = k;
+
+  result.eigenvalue = -values[nearest];
+  result.f = normalised(vectors.col(nearest), problem.mass);
+  result.factor_seconds = op.factor_seconds();
+  result.solve_seconds = seconds_since(start) - op.factor_seconds();
+  result.factor_nnz = op.factor().factor_nnz();
+  result.rcond = op.factor().rcond();
+  result.ordering = op.factor().ordering();
+  result.iterations = static_cast<int>(eigs.num_iterations());
+  return result;
+}
+
+}  // namespace specquad::qe::detail

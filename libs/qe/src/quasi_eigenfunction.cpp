@@ -1,0 +1,218 @@
+// solve_quasi_eigenfunction: validation, mode choice, and the quantities every solver reports.
+
+#include "specquad/qe/quasi_eigenfunction.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "qe_detail.hpp"
+#include "specquad/core/errors.hpp"
+
+namespace specquad::qe {
+namespace {
+
+std::string shape(const SparseMatrix& m) {
+  return std::to_string(m.rows()) + " x " + std::to_string(m.cols());
+}
+
+/// Throws InvalidInput naming `what` and the first non-finite entry.
+void check_finite(const SparseMatrix& m, const std::string& what) {
+  for (Eigen::Index r = 0; r < m.outerSize(); ++r)
+    for (SparseMatrix::InnerIterator it(m, r); it; ++it)
+      if (!std::isfinite(it.value()))
+        throw InvalidInput("solve-qe: " + what + "(" + std::to_string(it.row()) + ", " +
+                           std::to_string(it.col()) + ") is " + std::to_string(it.value()));
+}
+
+void check_finite(const Eigen::VectorXd& v, const std::string& what) {
+  for (Eigen::Index i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      throw InvalidInput("solve-qe: " + what + "[" + std::to_string(i) + "] is " +
+                         std::to_string(v[i]));
+}
+
+void validate_options(const QeOptions& o) {
+  if (!(o.tolerance > 0.0) || !std::isfinite(o.tolerance))
+    throw InvalidInput("solve-qe: --tolerance must be a positive number, got " +
+                       std::to_string(o.tolerance));
+  if (o.max_iterations < 1)
+    throw InvalidInput("solve-qe: --max-iterations must be at least 1, got " +
+                       std::to_string(o.max_iterations));
+}
+
+void validate_common(const QeProblem& p) {
+  if (!std::isfinite(p.lambda) || !(p.lambda < 0.0))
+    throw InvalidInput("solve-qe: lambda must be negative and finite, got " +
+                       std::to_string(p.lambda));
+  if (p.L.rows() != p.L.cols() || p.L.rows() < 1)
+    throw InvalidInput("solve-qe: L is " + shape(p.L) + ", expected #V x #V with #V >= 1");
+  check_finite(p.L, "L");
+}
+
+void validate_constrained(const QeProblem& p) {
+  const Eigen::Index n = p.L.rows();
+  if (p.B.cols() != n)
+    throw InvalidInput("solve-qe: B is " + shape(p.B) + ", expected #B x " + std::to_string(n) +
+                       " (#V columns, as L)");
+  if (p.C.size() != p.B.rows())
+    throw InvalidInput("solve-qe: C has " + std::to_string(p.C.size()) + " entries, B has " +
+                       std::to_string(p.B.rows()) + " rows");
+  if (p.B.rows() == 0)
+    throw InvalidInput("solve-qe: mode constrained needs constraints but B has 0 rows; "
+                       "use --mode eigen (or auto) for a surface without boundary or features");
+  check_finite(p.B, "B");
+  check_finite(p.C, "C");
+}
+
+void validate_eigen(const QeProblem& p) {
+  const Eigen::Index n = p.L.rows();
+  if (p.W.rows() != n || p.W.cols() != n)
+    throw InvalidInput("solve-qe: W is " + shape(p.W) + ", expected " + std::to_string(n) + " x " +
+                       std::to_string(n) + " (as L)");
+  if (p.mass.size() != n)
+    throw InvalidInput("solve-qe: mass has " + std::to_string(p.mass.size()) +
+                       " entries, expected " + std::to_string(n) + " (#V)");
+  if (n < 3)
+    throw InvalidInput("solve-qe: the eigen mode needs at least 3 vertices, got " +
+                       std::to_string(n));
+  check_finite(p.W, "W");
+  check_finite(p.mass, "mass");
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (!(p.mass[i] > 0.0))
+      throw InvalidInput("solve-qe: mass[" + std::to_string(i) + "] = " +
+                         std::to_string(p.mass[i]) + " is not positive (vertex in no face?)");
+}
+
+Mode resolve_mode(const QeProblem& p, Mode requested) {
+  if (requested != Mode::Auto) return requested;
+  return p.B.rows() == 0 ? Mode::Eigen : Mode::Constrained;
+}
+
+}  // namespace
+
+std::string solver_name(Solver s) {
+  return s == Solver::KktUmfpack ? "kkt-umfpack" : "al-cholmod";
+}
+
+Solver parse_solver(const std::string& name) {
+  if (name == "kkt-umfpack") return Solver::KktUmfpack;
+  if (name == "al-cholmod") return Solver::AugmentedCholmod;
+  throw InvalidInput("unknown solver '" + name + "': expected al-cholmod or kkt-umfpack");
+}
+
+std::string mode_name(Mode m) {
+  switch (m) {
+    case Mode::Auto:
+      return "auto";
+    case Mode::Constrained:
+      return "constrained";
+    case Mode::Eigen:
+      return "eigen";
+  }
+  return "auto";
+}
+
+Mode parse_mode(const std::string& name) {
+  if (name == "auto") return Mode::Auto;
+  if (name == "constrained") return Mode::Constrained;
+  if (name == "eigen") return Mode::Eigen;
+  throw InvalidInput("unknown mode '" + name + "': expected auto, constrained or eigen");
+}
+
+SparseMatrix qe_hessian(const SparseMatrix& L, double lambda) {
+  const SparseMatrix A = detail::shifted_operator(L, lambda);
+  SparseMatrix H = SparseMatrix(A.transpose()) * A;
+  H.makeCompressed();
+  return H;
+}
+
+QeResult solve_quasi_eigenfunction(const QeProblem& problem, const QeOptions& options) {
+  validate_options(options);
+  validate_common(problem);
+  const Mode mode = resolve_mode(problem, options.mode);
+  QeResult result;
+  if (mode == Mode::Eigen) {
+    validate_eigen(problem);
+    result = detail::solve_eigen_mode(problem);
+  } else {
+    validate_constrained(problem);
+    const auto start = std::chrono::steady_clock::now();
+    const detail::ScaledConstraints sc = detail::scale_constraints(problem.B, problem.C);
+    const SparseMatrix A = detail::shifted_operator(problem.L, problem.lambda);
+    const double prepare_seconds = detail::seconds_since(start);
+    result = options.solver == Solver::KktUmfpack
+                 ? detail::solve_kkt_umfpack(A, sc, options)
+                 : detail::solve_augmented_cholmod(A, sc, problem, options);
+    result.assemble_seconds += prepare_seconds;
+    result.constraint_residual_max =
+        detail::constraint_residual_max(problem.B, problem.C, result.f);
+  }
+  result.mode = mode;
+  result.solver = options.solver;
+  result.energy = detail::qe_energy(problem.L, problem.lambda, result.f);
+  result.blas = loaded_blas_libraries();
+  return result;
+}
+
+namespace detail {
+
+ScaledConstraints scale_constraints(const SparseMatrix& B, const Eigen::VectorXd& C) {
+  ScaledConstraints sc;
+  sc.B = B;
+  sc.B.makeCompressed();
+  sc.C = C;
+  sc.row_norm.resize(B.rows());
+  for (Eigen::Index r = 0; r < sc.B.outerSize(); ++r) {
+    double sum = 0.0;
+    for (SparseMatrix::InnerIterator it(sc.B, r); it; ++it) sum += it.value() * it.value();
+    const double norm = std::sqrt(sum);
+    if (!(norm > 0.0))
+      throw InvalidInput("solve-qe: constraint row " + std::to_string(r) +
+                         " of B is empty (all zeros); C[" + std::to_string(r) + "] = " +
+                         std::to_string(C[r]) + " can never be met or is redundant");
+    sc.row_norm[r] = norm;
+    for (SparseMatrix::InnerIterator it(sc.B, r); it; ++it) it.valueRef() /= norm;
+    sc.C[r] /= norm;
+  }
+  return sc;
+}
+
+SparseMatrix shifted_operator(const SparseMatrix& L, double lambda) {
+  SparseMatrix identity(L.rows(), L.cols());
+  identity.setIdentity();
+  SparseMatrix A = L - lambda * identity;
+  A.makeCompressed();
+  return A;
+}
+
+double mean_hessian_diagonal(const SparseMatrix& A) {
+  const double mean = A.squaredNorm() / static_cast<double>(A.cols());
+  return mean > 0.0 ? mean : 1.0;
+}
+
+double constraint_residual_max(const SparseMatrix& B, const Eigen::VectorXd& C,
+                               const Eigen::VectorXd& f) {
+  if (B.rows() == 0) return 0.0;
+  return (B * f - C).cwiseAbs().maxCoeff();
+}
+
+double qe_energy(const SparseMatrix& L, double lambda, const Eigen::VectorXd& f) {
+  return (L * f - lambda * f).squaredNorm();
+}
+
+CscMatrix to_csc(const SparseMatrix& symmetric) {
+  // The CSR arrays of a symmetric matrix are the CSC arrays of its transpose, i.e. of itself.
+  CscMatrix csc = symmetric.transpose();
+  csc.makeCompressed();
+  return csc;
+}
+
+std::string short_number(double x) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g", x);
+  return buffer;
+}
+
+}  // namespace detail
+}  // namespace specquad::qe

@@ -1,0 +1,53 @@
+# Pipeline parameters. Precedence: command line > examples/$(MODEL)/model.mk > defaults here.
+
+# Which mesh and where its states go.
+ifdef INPUT
+  MODEL ?= $(basename $(notdir $(INPUT)))
+else
+  MODEL ?= fandisk
+  -include examples/$(MODEL)/model.mk
+  INPUT ?= examples/$(MODEL)/$(MODEL).off
+endif
+OUT ?= out
+STATE := $(OUT)/$(MODEL)
+
+# prep-features
+LAMBDA ?=
+QUADS ?=
+DENSITY ?= uniform
+FEATURES ?=
+FEATURE_ANGLE ?= 30
+CORNER_ANGLE ?= 40
+MIN_FRAGMENT ?= 0.05
+REFINE ?= auto
+REFINE_MU ?= 0.25
+REPAIR ?= 0
+# build-operators
+STENCIL_CONDITION ?= 1e4
+DEPENDENCE_TOL ?= 1e-6
+# solve-qe
+SOLVER ?= al-cholmod
+QE_MODE ?= auto
+# Later stages (used once they exist).
+VIB_ITERS ?= 10
+SUBDIV ?= 1
+
+# LAMBDA wins over QUADS, so LAMBDA=-2000 on the command line overrides an example's QUADS.
+WAVE_ARGS := $(if $(strip $(LAMBDA)),--lambda $(LAMBDA),$(if $(strip $(QUADS)),--target-quads $(QUADS)))
+PREP_ARGS := --mesh $(INPUT) $(WAVE_ARGS) --density $(DENSITY) --feature-angle $(FEATURE_ANGLE) \
+  --corner-angle $(CORNER_ANGLE) --min-fragment-length $(MIN_FRAGMENT) --refine $(REFINE) \
+  --refine-mu $(REFINE_MU) $(if $(filter 1 yes true,$(REPAIR)),--repair) \
+  $(if $(strip $(FEATURES)),--features $(FEATURES))
+
+OPS_ARGS := --max-stencil-condition $(STENCIL_CONDITION) --dependence-tolerance $(DEPENDENCE_TOL)
+QE_ARGS := --solver $(SOLVER) --mode $(QE_MODE)
+
+.PHONY: help
+help:
+	@echo "Variables (current value):"
+	@echo "  MODEL=$(MODEL)  INPUT=$(INPUT)  OUT=$(OUT)"
+	@echo "  LAMBDA=$(LAMBDA)  QUADS=$(QUADS)  DENSITY=$(DENSITY)  FEATURES=$(FEATURES)"
+	@echo "  FEATURE_ANGLE=$(FEATURE_ANGLE)  CORNER_ANGLE=$(CORNER_ANGLE)  MIN_FRAGMENT=$(MIN_FRAGMENT)"
+	@echo "  STENCIL_CONDITION=$(STENCIL_CONDITION)  DEPENDENCE_TOL=$(DEPENDENCE_TOL)  SOLVER=$(SOLVER)  QE_MODE=$(QE_MODE)"
+	@echo "  REFINE=$(REFINE)  REFINE_MU=$(REFINE_MU)  REPAIR=$(REPAIR)  VIB_ITERS=$(VIB_ITERS)  SUBDIV=$(SUBDIV)"
+	@echo "Targets: all (default), $(STATE)/<stage> for stage in $(STAGES), test, build, deps, clean"

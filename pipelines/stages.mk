@@ -1,0 +1,54 @@
+# One target per stage: its state directory. A stage reruns when its input state, its binary or
+# its parameters (recorded in $(STATE)/.params/<stage>) change.
+
+STAGES := prep ops qe vib msc param quad
+EXE_prep := prep-features
+EXE_ops := build-operators
+EXE_qe := solve-qe
+EXE_vib := enhance-vibration
+EXE_msc := extract-msc
+EXE_param := param-relax
+EXE_quad := subdivide
+
+stage_exists = $(wildcard apps/$(EXE_$(1))/main.cpp)
+FIRST_MISSING := $(firstword $(foreach s,$(STAGES),$(if $(call stage_exists,$(s)),,$(s))))
+# The stages before the first one that is not built yet.
+BUILT_STAGES := $(shell s=""; for x in $(STAGES); do [ "$$x" = "$(FIRST_MISSING)" ] && break; s="$$s $$x"; done; echo $$s)
+LAST_BUILT := $(lastword $(BUILT_STAGES))
+
+# Rewrites $(STATE)/.params/<stage> only when the arguments changed, so make sees the change.
+params_file = $(STATE)/.params/$(1)
+record_params = $(shell mkdir -p $(STATE)/.params && \
+  { printf '%s\n' "$(2)" | cmp -s - $(call params_file,$(1)) || printf '%s\n' "$(2)" > $(call params_file,$(1)); })
+
+ifeq ($(filter test build deps configure clean-build help,$(MAKECMDGOALS)),)
+  $(call record_params,prep,$(PREP_ARGS))
+  $(call record_params,ops,$(OPS_ARGS))
+  $(call record_params,qe,$(QE_ARGS))
+endif
+
+.PHONY: all clean
+all: $(if $(LAST_BUILT),$(STATE)/$(LAST_BUILT))
+ifneq ($(FIRST_MISSING),)
+	@echo "pipeline: $(MODEL): ran $(BUILT_STAGES); stage '$(FIRST_MISSING)' ($(EXE_$(FIRST_MISSING))) is not built yet, stopping there. States are in $(STATE)/"
+else
+	@echo "pipeline: $(MODEL): done, results in $(STATE)/"
+endif
+
+clean:
+	rm -rf $(STATE)
+
+$(BIN)/%: | build
+	@test -x $@ || { echo "pipeline: $@ was not built" >&2; exit 1; }
+
+$(STATE)/prep: $(INPUT) $(call params_file,prep) $(BIN)/prep-features $(if $(strip $(FEATURES)),$(FEATURES))
+	$(BIN)/prep-features $(PREP_ARGS) --out $@
+	@touch $@
+
+$(STATE)/ops: $(STATE)/prep $(call params_file,ops) $(BIN)/build-operators
+	$(BIN)/build-operators --in $< --out $@ $(OPS_ARGS)
+	@touch $@
+
+$(STATE)/qe: $(STATE)/ops $(call params_file,qe) $(BIN)/solve-qe
+	$(BIN)/solve-qe --in $< --out $@ $(QE_ARGS)
+	@touch $@

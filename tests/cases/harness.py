@@ -1,0 +1,72 @@
+"""Helpers for integration cases: run an executable, read a state, assert with clear messages."""
+import json
+import os
+import pathlib
+import struct
+import subprocess
+
+SOURCE = pathlib.Path(os.environ.get("SPECQUAD_SOURCE_DIR", "."))
+BIN = pathlib.Path(os.environ.get("SPECQUAD_BIN", "build/bin"))
+OUT = pathlib.Path(".")  # set by run.py to this case's directory
+
+
+def example(model: str) -> pathlib.Path:
+    return SOURCE / "examples" / model / f"{model}.off"
+
+
+class Result:
+    def __init__(self, proc):
+        self.code = proc.returncode
+        self.stdout = proc.stdout
+        self.stderr = proc.stderr
+
+    def error_lines(self):
+        return [l for l in self.stderr.splitlines() if "error:" in l]
+
+
+def run(exe: str, *args, env=None, check=True, timeout=600) -> Result:
+    full_env = dict(os.environ)
+    if env:
+        full_env.update(env)
+    proc = subprocess.run([str(BIN / exe), *map(str, args)], capture_output=True, text=True,
+                          env=full_env, timeout=timeout)
+    r = Result(proc)
+    if check and r.code != 0:
+        raise AssertionError(f"{exe} {' '.join(map(str, args))} exited {r.code}:\n{r.stderr}")
+    return r
+
+
+def manifest(state: pathlib.Path) -> dict:
+    return json.loads((state / "manifest.json").read_text())
+
+
+def metrics(state: pathlib.Path) -> dict:
+    return manifest(state)["metrics"]
+
+
+def load_npy(path: pathlib.Path):
+    """Minimal .npy reader (no numpy needed): returns (dtype descr, shape, flat list)."""
+    data = path.read_bytes()
+    assert data[:6] == b"\x93NUMPY", f"{path}: not a .npy file"
+    major = data[6]
+    hlen = struct.unpack("<H", data[8:10])[0] if major == 1 else struct.unpack("<I", data[8:12])[0]
+    start = 10 if major == 1 else 12
+    header = eval(data[start:start + hlen].decode("latin1"))  # a Python dict literal by spec
+    descr, shape = header["descr"], header["shape"]
+    fmt = {"<f8": "d", "<f4": "f", "<i4": "i", "<i8": "q", "|u1": "B", "<u4": "I"}[descr]
+    n = 1
+    for s in shape:
+        n *= s
+    body = data[start + hlen:]
+    values = list(struct.unpack("<" + fmt * n, body[:n * struct.calcsize(fmt)]))
+    return descr, tuple(shape), values
+
+
+def expect(cond: bool, message: str):
+    if not cond:
+        raise AssertionError(message)
+
+
+def expect_equal(actual, expected, what: str):
+    if actual != expected:
+        raise AssertionError(f"{what}: expected {expected!r}, got {actual!r}")

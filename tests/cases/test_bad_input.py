@@ -1,0 +1,136 @@
+"""Bad input to prep-features: each case exits 2 with one error line naming the problem and
+leaves no output directory (Foundation issue, 'Meshes')."""
+import pathlib
+
+from harness import OUT, expect, expect_equal, run
+import harness
+
+TRI = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"
+SQUARE2 = "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n"
+
+
+def expect_rejected(name: str, text, keyword: str, *extra, suffix=".off", write=True):
+    """Writes `text` to a file, runs prep-features on it and checks the rejection."""
+    out = harness.OUT
+    mesh = out / f"{name}{suffix}"
+    if write:
+        if isinstance(text, bytes):
+            mesh.write_bytes(text)
+        else:
+            mesh.write_text(text)
+    state = out / f"{name}.state"
+    r = run("prep-features", "--mesh", mesh, "--out", state, "--target-quads", 10, *extra,
+            check=False)
+    expect_equal(r.code, 2, f"{name}: exit status (stderr: {r.stderr.strip()})")
+    errors = r.error_lines()
+    expect_equal(len(errors), 1, f"{name}: number of error lines in {r.stderr!r}")
+    expect(keyword.lower() in errors[0].lower(), f"{name}: error line {errors[0]!r} lacks {keyword!r}")
+    expect(not state.exists(), f"{name}: {state} exists after a rejected input")
+    leftovers = [p for p in out.iterdir() if p.name.startswith(f".{name}.state")]
+    expect(not leftovers, f"{name}: temporary directories left: {leftovers}")
+    return errors[0]
+
+
+def case_missing_file():
+    expect_rejected("missing", None, "no such file", write=False)
+
+
+def case_empty_file():
+    expect_rejected("empty", "", "empty")
+
+
+def case_unknown_format():
+    expect_rejected("unknown", TRI, "unknown mesh format", suffix=".xyz")
+
+
+def case_off_parse_error_names_the_line():
+    line = expect_rejected("parse", "OFF\n3 1 0\n0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n", ":4")
+    expect("parse.off" in line, f"error line does not name the file: {line}")
+
+
+def case_obj_parse_error_names_the_line():
+    expect_rejected("parseobj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 x\n", ":4", suffix=".obj")
+
+
+def case_nan_coordinate():
+    expect_rejected("nan", TRI.replace("1 0 0", "nan 0 0"), "non-finite")
+
+
+def case_inf_coordinate():
+    expect_rejected("inf", TRI.replace("0 1 0", "0 inf 0"), "non-finite")
+
+
+def case_face_index_out_of_range():
+    expect_rejected("range", TRI.replace("3 0 1 2", "3 0 1 7"), "vertex 7")
+
+
+def case_face_with_two_vertices():
+    expect_rejected("twoverts", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "has 2 vertices")
+
+
+def case_repeated_index():
+    expect_rejected("repeated", TRI.replace("3 0 1 2", "3 0 1 1"), "repeated")
+
+
+def case_non_manifold_edge():
+    text = ("OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n"
+            "3 0 1 2\n3 1 0 3\n3 0 1 4\n")
+    expect_rejected("nmedge", text, "non-manifold edge")
+
+
+def case_non_manifold_vertex():
+    # Two triangles touching only at vertex 0 (a bow tie).
+    text = "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n3 0 1 2\n3 0 3 4\n"
+    expect_rejected("nmvertex", text, "non-manifold vertex")
+
+
+def case_zero_area_face():
+    text = "OFF\n4 2 0\n0 0 0\n1 0 0\n2 0 0\n0 1 0\n3 0 1 3\n3 0 2 1\n"
+    expect_rejected("zeroarea", text, "zero area")
+
+
+def case_inconsistent_orientation():
+    expect_rejected("orient", SQUARE2.replace("3 0 2 3", "3 0 3 2"), "orient")
+
+
+def case_bad_parameters():
+    sq = harness.example("square")
+    for args, word in [(["--lambda", "5"], "--lambda"), (["--target-quads", "0"], "--target-quads"),
+                       (["--density", "featuredist:abc"], "featuredist"),
+                       (["--feature-angle", "200"], "--feature-angle"),
+                       (["--refine", "maybe"], "--refine"), (["--no-such-option"], "no-such-option")]:
+        state = harness.OUT / "param.state"
+        r = run("prep-features", "--mesh", sq, "--out", state, *args, check=False)
+        expect_equal(r.code, 2, f"{args}: exit status ({r.stderr.strip()})")
+        errs = r.error_lines()
+        expect(len(errs) == 1 and word in errs[0], f"{args}: error lines {errs}")
+        expect(not state.exists(), f"{args}: state written")
+
+
+def case_bad_density_file():
+    out = harness.OUT
+    (out / "short.txt").write_text("1\n2\n3\n")
+    expect_rejected("densshort", SQUARE2, "4", "--density", f"file:{out / 'short.txt'}")
+    (out / "neg.txt").write_text("1\n-2\n3\n4\n")
+    expect_rejected("densneg", SQUARE2, "vertex", "--density", f"file:{out / 'neg.txt'}")
+
+
+def case_bad_feature_file():
+    out = harness.OUT
+    (out / "feat.txt").write_text("# comment\n0 1\n0 x\n")
+    line = expect_rejected("featbad", SQUARE2, "feat.txt:3", "--features", out / "feat.txt")
+
+
+def case_repair_fixes_what_it_can():
+    # A square of two triangles with a duplicated corner vertex and a flipped second face.
+    text = "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 0\n3 0 1 2\n3 4 3 2\n"
+    mesh = harness.OUT / "repairable.off"
+    mesh.write_text(text)
+    state = harness.OUT / "repairable.state"
+    r = run("prep-features", "--mesh", mesh, "--out", state, "--target-quads", 4, check=False)
+    expect_equal(r.code, 2, "without --repair the flipped face is an error")
+    run("prep-features", "--mesh", mesh, "--out", state, "--target-quads", 4, "--repair")
+    changes = harness.metrics(state)["mesh_changes"]
+    expect_equal(changes["merged_coincident_vertices"], 1, "merged vertices")
+    expect_equal(changes["flipped_faces"], 1, "flipped faces")
+    expect(len(changes["changes"]) >= 2, f"changes listed: {changes['changes']}")

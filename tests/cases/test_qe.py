@@ -1,0 +1,113 @@
+"""The quasi-eigenfunction on examples/square against the analytic QE of paper eq. 7, the two
+solvers against each other, and the eigen mode on a sphere (QE issue, 'What must be shown')."""
+import math
+
+from harness import expect, expect_equal, load_npy, metrics, run
+import harness
+
+
+def pipeline(model, lam, *prep_args, solver=None, mesh=None):
+    """prep -> ops -> qe into this case's directory; returns the three state paths."""
+    out = harness.OUT / f"{model}{lam:.0f}".replace("-", "m")
+    prep, ops, qe = out / "prep", out / "ops", out / "qe"
+    run("prep-features", "--mesh", mesh or harness.example(model), "--out", prep,
+        "--lambda", lam, *prep_args)
+    run("build-operators", "--in", prep, "--out", ops)
+    run("solve-qe", "--in", ops, "--out", qe, *(["--solver", solver] if solver else []))
+    return prep, ops, qe
+
+
+def array(state, name):
+    return load_npy(state / f"{name}.npy")[2]
+
+
+def shape_error(f, g, w):
+    """Best c minimising ||f - c g||_w, and the relative error ||f - c g||_w / ||c g||_w."""
+    fg = sum(wi * a * b for wi, a, b in zip(w, f, g))
+    gg = sum(wi * b * b for wi, b in zip(w, g))
+    c = fg / gg
+    err = math.sqrt(sum(wi * (a - c * b) ** 2 for wi, a, b in zip(w, f, g)) / (c * c * gg))
+    return c, err
+
+
+def check_square_eigenvalue(n):
+    k = n * math.pi
+    prep, ops, qe = pipeline("square", -k * k)
+    V, f, w = array(prep, "V"), array(qe, "f"), array(ops, "vertex_area")
+    a = -1.0 / (k * k * math.cos(k))
+    g = [a * (math.cos(k * V[3 * i]) + math.cos(k * V[3 * i + 1])) for i in range(len(f))]
+    c, err = shape_error(f, g, w)
+    m = metrics(qe)
+    print(f"square n={n}: c={c:.4f} relative L2 shape error {err:.5f} energy {m['energy']:.3e} "
+          f"max|Bf-C| {m['constraint_residual_max']:.2e}")
+    expect(err <= 0.01, f"n={n}: relative L2 shape error {err:.4f} > 1%")
+    expect(0.8 <= c <= 1.25, f"n={n}: amplitude ratio c = {c:.4f} outside [0.8, 1.25]")
+    expect(m["constraint_residual_max"] <= 1e-9, f"max|Bf-C| = {m['constraint_residual_max']}")
+
+
+def case_square_n4_matches_analytic_qe():
+    check_square_eigenvalue(4)
+
+
+def case_square_n5_matches_analytic_qe():
+    check_square_eigenvalue(5)
+
+
+def case_square_n6_matches_analytic_qe():
+    check_square_eigenvalue(6)
+
+
+def case_solvers_agree_on_star():
+    _, _, qa = pipeline("star", -1200, solver="kkt-umfpack")
+    f1 = array(qa, "f")
+    run("solve-qe", "--in", qa.parent / "ops", "--out", qa.parent / "qe-al", "--solver", "al-cholmod")
+    f2 = array(qa.parent / "qe-al", "f")
+    diff = math.sqrt(sum((x - y) ** 2 for x, y in zip(f1, f2)))
+    norm = math.sqrt(sum(x * x for x in f1))
+    expect(diff <= 1e-8 * norm, f"solvers differ by {diff / norm:.2e} relative")
+    for q in (qa, qa.parent / "qe-al"):
+        expect(metrics(q)["constraint_residual_max"] <= 1e-9, f"{q}: max|Bf-C| too large")
+
+
+def icosphere(levels):
+    """Unit icosphere: vertices, faces (CCW outward)."""
+    t = (1 + 5 ** 0.5) / 2
+    V = [(-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t), (0, -1, -t),
+         (0, 1, -t), (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1)]
+    V = [tuple(c / math.sqrt(sum(x * x for x in v)) for c in v) for v in V]
+    F = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4),
+         (11, 10, 2), (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9),
+         (4, 9, 5), (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]
+    for _ in range(levels):
+        mid, nf = {}, []
+
+        def m(a, b):
+            key = (min(a, b), max(a, b))
+            if key not in mid:
+                p = [(x + y) / 2 for x, y in zip(V[a], V[b])]
+                s = math.sqrt(sum(x * x for x in p))
+                V.append(tuple(x / s for x in p))
+                mid[key] = len(V) - 1
+            return mid[key]
+
+        for a, b, c in F:
+            ab, bc, ca = m(a, b), m(b, c), m(c, a)
+            nf += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+        F = nf
+    return V, F
+
+
+def case_sphere_eigen_mode_finds_laplace_eigenvalue():
+    V, F = icosphere(4)  # 2562 vertices
+    mesh = harness.OUT / "sphere.off"
+    mesh.write_text("OFF\n%d %d 0\n" % (len(V), len(F)) +
+                    "".join("%.17g %.17g %.17g\n" % v for v in V) +
+                    "".join("3 %d %d %d\n" % f for f in F))
+    # The normalised sphere is the unit sphere: eigenvalues -l(l+1); -12 is l = 3 (7-fold).
+    prep, ops, qe = pipeline("sphere", -11.0, "--feature-angle", "0", "--refine", "none", mesh=mesh)
+    m = metrics(qe)
+    expect_equal(m["mode"], "eigen", "mode on a closed surface without features")
+    # Normalisation scales the unit sphere to radius s: eigenvalues -l(l+1)/s^2.
+    expected = -12.0 / metrics(prep)["normalise_scale"] ** 2
+    expect(abs(m["eigenvalue"] - expected) < 0.01 * abs(expected),
+           f"eigenvalue {m['eigenvalue']} is not within 1% of {expected}")
