@@ -31,5 +31,5 @@ PY
 )
     if [ -z "$best" ] || awk -v a="${row%%||*}" -v b="${best%%||*}" 'BEGIN{exit !(a<b)}'; then best=$row; fi
   done
-  echo "${best#*||}"
+  echo "|${best#*||}"
 done

@@ -12,4 +12,6 @@ target_include_directories(specquad_operators PUBLIC include)
 target_link_libraries(specquad_operators PUBLIC specquad_core Eigen3::Eigen
   PRIVATE SuiteSparse::spqr SuiteSparse::cholmod SuiteSparse::suitesparseconfig
 )
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(specquad_operators PRIVATE OpenMP::OpenMP_CXX)
 specquad_add_lib_tests(operators)

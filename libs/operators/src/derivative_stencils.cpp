@@ -1,5 +1,8 @@
 #include "specquad/operators/derivative_stencils.hpp"
 
+#include <algorithm>
+#include <array>
+#include <exception>
 #include <string>
 
 #include "specquad/core/errors.hpp"
@@ -7,38 +10,68 @@
 namespace specquad::operators {
 namespace {
 
-using Triplets = std::vector<Eigen::Triplet<double, std::int64_t>>;
-
-/// The smallest neighbourhood (starting at the vertex's role's depth) whose fit is well conditioned.
-std::pair<LocalChart, QuadraticFit> best_fit(const ChartMesh& mesh, int v, const VertexRole& role,
-                                             const StencilOptions& o, DerivativeStencils& out) {
-  int rings = role.on_curve ? 2 : 1;
-  LocalChart chart = local_chart(mesh, v, rings, role.scaling);
-  QuadraticFit fit = fit_quadratic(chart);
+/// One vertex's fit: its chart and the five derivative rows as (column, values) sorted by column.
+struct VertexStencil {
+  LocalChart chart;
+  std::vector<std::pair<int, std::array<double, 5>>> entries;
+  double condition = 0.0;
   bool enlarged = false;
+};
+
+/// The smallest neighbourhood (starting at the vertex's role's depth) whose fit is well
+/// conditioned: one ring for interior vertices with at least 5 neighbours, two rings on curves
+/// (the paper's "diameter-2" neighbourhoods), more where the fit is ill-conditioned.
+VertexStencil fit_vertex(const ChartMesh& mesh, int v, const VertexRole& role,
+                         const StencilOptions& o) {
+  const int ring_points = static_cast<int>((*mesh.fans)[v].ring.size());
+  int rings = (role.on_curve || ring_points < 5) ? 2 : 1;
+  VertexStencil out;
+  out.enlarged = !role.on_curve && rings > 1;
+  out.chart = local_chart(mesh, v, rings, role.scaling);
+  QuadraticFit fit = fit_quadratic(out.chart);
   while (!(fit.condition <= o.max_condition) && rings < o.max_rings) {
     ++rings;
-    enlarged = true;
-    chart = local_chart(mesh, v, rings, role.scaling);
-    fit = fit_quadratic(chart);
+    out.enlarged = true;
+    out.chart = local_chart(mesh, v, rings, role.scaling);
+    fit = fit_quadratic(out.chart);
   }
-  out.n_enlarged += enlarged;
   if (!std::isfinite(fit.condition))
     throw SolverError("derivative stencil at vertex " + std::to_string(v) + ": " +
-                      std::to_string(chart.vertices.size()) + " points within " +
+                      std::to_string(out.chart.vertices.size()) + " points within " +
                       std::to_string(rings) +
                       " rings do not determine a quadratic; the mesh is too sparse there "
                       "(refine it, or check for an isolated vertex)");
-  if (fit.condition > o.max_condition) ++out.n_ill_conditioned;
-  out.max_condition = std::max(out.max_condition, fit.condition);
-  return {std::move(chart), std::move(fit)};
+  out.condition = fit.condition;
+  const int terms[5] = {kU, kV, kUU, kUV, kVV};
+  out.entries.resize(out.chart.vertices.size());
+  for (std::size_t j = 0; j < out.chart.vertices.size(); ++j) {
+    out.entries[j].first = out.chart.vertices[j];
+    for (int k = 0; k < 5; ++k) out.entries[j].second[k] = fit.coefficients(terms[k], j);
+  }
+  std::sort(out.entries.begin(), out.entries.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  return out;
 }
 
-SparseMatrix from_triplets(const Triplets& t, Eigen::Index n) {
-  SparseMatrix m(n, n);
-  m.setFromTriplets(t.begin(), t.end());
-  m.makeCompressed();
-  return m;
+/// The five CSR matrices from the per-vertex rows (all share one sparsity pattern).
+void assemble(std::vector<VertexStencil>& rows, DerivativeStencils& out) {
+  const auto n = static_cast<Eigen::Index>(rows.size());
+  std::vector<std::int64_t> indptr(rows.size() + 1, 0);
+  for (std::size_t v = 0; v < rows.size(); ++v) indptr[v + 1] = indptr[v] + rows[v].entries.size();
+  SparseMatrix* D[5] = {&out.Du, &out.Dv, &out.Duu, &out.Duv, &out.Dvv};
+  for (SparseMatrix* m : D) {
+    m->resize(n, n);
+    m->resizeNonZeros(indptr.back());
+    std::copy(indptr.begin(), indptr.end(), m->outerIndexPtr());
+  }
+  for (std::size_t v = 0; v < rows.size(); ++v)
+    for (std::size_t j = 0; j < rows[v].entries.size(); ++j) {
+      const std::int64_t at = indptr[v] + static_cast<std::int64_t>(j);
+      for (int k = 0; k < 5; ++k) {
+        D[k]->innerIndexPtr()[at] = rows[v].entries[j].first;
+        D[k]->valuePtr()[at] = rows[v].entries[j].second[k];
+      }
+    }
 }
 
 }  // namespace
@@ -47,25 +80,32 @@ DerivativeStencils derivative_stencils(const Eigen::MatrixXd& V, const Eigen::Ma
                                        const std::vector<VertexFan>& fans,
                                        const std::vector<VertexRole>& roles,
                                        const StencilOptions& o) {
-  const Eigen::Index n = V.rows();
-  ChartMesh mesh{&V, &F, &fans};
-  DerivativeStencils out;
-  out.charts.resize(static_cast<std::size_t>(n));
-  Triplets t[5];
-  for (Eigen::Index v = 0; v < n; ++v) {
+  const int n = static_cast<int>(V.rows());
+  const ChartMesh mesh{&V, &F, &fans};
+  std::vector<VertexStencil> rows(static_cast<std::size_t>(n));
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
+  // Vertices are independent: fit them in parallel; results do not depend on the thread count.
+#pragma omp parallel for schedule(dynamic, 512)
+  for (int v = 0; v < n; ++v) {
     if (fans[v].faces.empty()) continue;
-    auto [chart, fit] = best_fit(mesh, static_cast<int>(v), roles[v], o, out);
-    const int terms[5] = {kU, kV, kUU, kUV, kVV};
-    for (std::size_t j = 0; j < chart.vertices.size(); ++j)
-      for (int k = 0; k < 5; ++k)
-        t[k].emplace_back(v, chart.vertices[j], fit.coefficients(terms[k], j));
-    out.charts[v] = std::move(chart);
+    try {
+      rows[v] = fit_vertex(mesh, v, roles[v], o);
+    } catch (...) {
+      errors[v] = std::current_exception();
+    }
   }
-  out.Du = from_triplets(t[0], n);
-  out.Dv = from_triplets(t[1], n);
-  out.Duu = from_triplets(t[2], n);
-  out.Duv = from_triplets(t[3], n);
-  out.Dvv = from_triplets(t[4], n);
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);  // the lowest-numbered vertex's error, deterministically
+
+  DerivativeStencils out;
+  for (const auto& r : rows) {
+    out.n_enlarged += r.enlarged;
+    out.n_ill_conditioned += r.condition > o.max_condition;
+    out.max_condition = std::max(out.max_condition, r.condition);
+  }
+  assemble(rows, out);
+  out.charts.resize(rows.size());
+  for (std::size_t v = 0; v < rows.size(); ++v) out.charts[v] = std::move(rows[v].chart);
   return out;
 }
 

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <numbers>
 #include <stdexcept>
 
@@ -21,14 +20,43 @@ double scale_for(const VertexFan& fan, AngleScaling scaling) {
   return 1.0;
 }
 
+/// Per-thread scratch: slot[v] = index of v in the chart being built, -1 if absent;
+/// pending[v] = accumulated unfolded position and count for a vertex being placed.
+struct Workspace {
+  std::vector<int> slot;
+  std::vector<int> candidate;  // 1 if v may be placed in the ring being grown
+  std::vector<Eigen::Vector3d> pending;
+  std::vector<char> face_seen;  // faces already listed for the ring being grown
+  void ensure(std::size_t n, std::size_t n_faces) {
+    if (slot.size() < n) {
+      slot.assign(n, -1);
+      candidate.assign(n, 0);
+      pending.assign(n, Eigen::Vector3d::Zero());
+    }
+    if (face_seen.size() < n_faces) face_seen.assign(n_faces, 0);
+  }
+};
+
+Workspace& workspace(std::size_t n, std::size_t n_faces) {
+  thread_local Workspace w;
+  w.ensure(n, n_faces);
+  return w;
+}
+
+void add_vertex(LocalChart& chart, Workspace& w, int v, const Eigen::Vector2d& p) {
+  w.slot[v] = static_cast<int>(chart.vertices.size());
+  chart.vertices.push_back(v);
+  chart.uv.push_back(p);
+}
+
 /// Geodesic polar coordinates of the one-ring.
-void place_one_ring(const ChartMesh& m, int v, const VertexFan& fan, LocalChart& chart) {
+void place_one_ring(const ChartMesh& m, int v, const VertexFan& fan, LocalChart& chart,
+                    Workspace& w) {
   const Eigen::Vector3d p = m.V->row(v);
   double phi = 0.0;
   for (std::size_t k = 0; k < fan.ring.size(); ++k) {
     const double radius = (Eigen::Vector3d(m.V->row(fan.ring[k])) - p).norm();
-    chart.vertices.push_back(fan.ring[k]);
-    chart.uv.emplace_back(radius * std::cos(phi), radius * std::sin(phi));
+    add_vertex(chart, w, fan.ring[k], radius * Eigen::Vector2d(std::cos(phi), std::sin(phi)));
     if (k < fan.angles.size()) phi += chart.angle_scale * fan.angles[k];
   }
 }
@@ -38,52 +66,58 @@ void place_one_ring(const ChartMesh& m, int v, const VertexFan& fan, LocalChart&
 Eigen::Vector2d unfold(const Eigen::MatrixXd& V, int x, int y, int z, const Eigen::Vector2d& px,
                        const Eigen::Vector2d& py) {
   const Eigen::Vector3d X = V.row(x), Y = V.row(y), Z = V.row(z);
-  const Eigen::Vector3d e = Y - X, w = Z - X;
+  const Eigen::Vector3d e = Y - X, d = Z - X;
   const double len2 = e.squaredNorm();
-  const double along = w.dot(e) / len2;
-  const double across = e.cross(w).norm() / len2;
+  const double along = d.dot(e) / len2;
+  const double across = e.cross(d).norm() / len2;
   const Eigen::Vector2d E = py - px;
   return px + along * E + across * Eigen::Vector2d(-E.y(), E.x());
 }
 
-/// Adds one ring of vertices to the chart by unfolding faces with two placed vertices.
-void grow_ring(const ChartMesh& m, LocalChart& chart, std::map<int, Eigen::Vector2d>& placed) {
-  // Candidates: unplaced vertices of faces around already placed vertices.
-  std::vector<int> faces;
-  for (int w : chart.vertices)
-    for (int f : (*m.fans)[w].faces) faces.push_back(f);
-  std::sort(faces.begin(), faces.end());
-  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+/// Faces around the chart's vertices from index `from` on, appended to `faces` once each.
+void collect_faces(const ChartMesh& m, const LocalChart& chart, std::size_t from,
+                   std::vector<int>& faces, Workspace& w) {
+  for (std::size_t i = from; i < chart.vertices.size(); ++i)
+    for (int f : (*m.fans)[chart.vertices[i]].faces)
+      if (!w.face_seen[f]) w.face_seen[f] = 1, faces.push_back(f);
+}
+
+/// Adds one ring of vertices to the chart by unfolding faces with two placed vertices; each new
+/// vertex gets the mean of its unfoldings (identical on a planar mesh).
+void grow_ring(const ChartMesh& m, LocalChart& chart, Workspace& w) {
   const Eigen::MatrixXi& F = *m.F;
-  std::map<int, char> allowed;
+  std::vector<int> faces;
+  collect_faces(m, chart, 0, faces, w);
+  std::vector<int> candidates;
   for (int f : faces)
     for (int k = 0; k < 3; ++k)
-      if (!placed.count(F(f, k))) allowed[F(f, k)] = 1;
-  // Passes: a face with two placed vertices places its third; new vertices enable more faces.
-  while (!allowed.empty()) {
-    std::map<int, std::pair<Eigen::Vector2d, int>> sums;
+      if (w.slot[F(f, k)] < 0 && !w.candidate[F(f, k)]) {
+        w.candidate[F(f, k)] = 1;
+        candidates.push_back(F(f, k));
+      }
+  std::vector<int> placed_now;
+  while (true) {
+    placed_now.clear();
     for (int f : faces)
       for (int k = 0; k < 3; ++k) {
         const int x = F(f, k), y = F(f, (k + 1) % 3), z = F(f, (k + 2) % 3);
-        if (!placed.count(x) || !placed.count(y) || placed.count(z) || !allowed.count(z)) continue;
-        auto& [sum, count] = sums.try_emplace(z, Eigen::Vector2d::Zero(), 0).first->second;
-        sum += unfold(*m.V, x, y, z, placed.at(x), placed.at(y));
-        ++count;
+        if (w.slot[x] < 0 || w.slot[y] < 0 || w.slot[z] >= 0 || !w.candidate[z]) continue;
+        if (w.pending[z].z() == 0) placed_now.push_back(z);
+        w.pending[z].head<2>() += unfold(*m.V, x, y, z, chart.uv[w.slot[x]], chart.uv[w.slot[y]]);
+        w.pending[z].z() += 1;
       }
-    if (sums.empty()) break;
-    for (const auto& [z, sc] : sums) {
-      const Eigen::Vector2d p = sc.first / sc.second;
-      placed[z] = p;
-      chart.vertices.push_back(z);
-      chart.uv.push_back(p);
-      allowed.erase(z);
+    if (placed_now.empty()) break;
+    std::sort(placed_now.begin(), placed_now.end());
+    const std::size_t first_new = chart.vertices.size();
+    for (int z : placed_now) {
+      add_vertex(chart, w, z, w.pending[z].head<2>() / w.pending[z].z());
+      w.pending[z].setZero();
+      w.candidate[z] = 0;
     }
-    // Faces of the newly placed vertices may reach further allowed vertices.
-    for (const auto& [z, sc] : sums)
-      for (int f : (*m.fans)[z].faces) faces.push_back(f);
-    std::sort(faces.begin(), faces.end());
-    faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+    collect_faces(m, chart, first_new, faces, w);
   }
+  for (int c : candidates) w.candidate[c] = 0;
+  for (int f : faces) w.face_seen[f] = 0;
 }
 
 }  // namespace
@@ -101,17 +135,15 @@ int LocalChart::index_of(int v) const {
 }
 
 LocalChart local_chart(const ChartMesh& m, int v, int rings, AngleScaling scaling) {
+  Workspace& w = workspace(static_cast<std::size_t>(m.V->rows()), static_cast<std::size_t>(m.F->rows()));
   const VertexFan& fan = (*m.fans)[v];
   LocalChart chart;
   chart.rings = std::max(1, rings);
   chart.angle_scale = scale_for(fan, scaling);
-  chart.vertices.push_back(v);
-  chart.uv.emplace_back(0.0, 0.0);
-  place_one_ring(m, v, fan, chart);
-  if (chart.rings == 1) return chart;
-  std::map<int, Eigen::Vector2d> placed;
-  for (std::size_t i = 0; i < chart.vertices.size(); ++i) placed[chart.vertices[i]] = chart.uv[i];
-  for (int r = 2; r <= chart.rings; ++r) grow_ring(m, chart, placed);
+  add_vertex(chart, w, v, Eigen::Vector2d::Zero());
+  place_one_ring(m, v, fan, chart, w);
+  for (int r = 2; r <= chart.rings; ++r) grow_ring(m, chart, w);
+  for (int u : chart.vertices) w.slot[u] = -1;
   return chart;
 }
 

@@ -17,7 +17,9 @@ namespace specquad::operators {
 /// Row order: uu, uv, vv, u, v, c. Units: 1/length^2 for second, 1/length for first derivatives.
 struct QuadraticFit {
   Eigen::Matrix<double, 6, Eigen::Dynamic> coefficients;
-  double condition = 0.0;  ///< condition number of the scaled design matrix (inf if rank < 6)
+  /// Frobenius condition number ||A||_F ||A^+||_F of the scaled design matrix A (within a factor
+  /// 6 of the 2-norm condition number; inf if rank < 6).
+  double condition = 0.0;
 };
 
 enum QuadraticTerm { kUU = 0, kUV = 1, kVV = 2, kU = 3, kV = 4, kC = 5 };
