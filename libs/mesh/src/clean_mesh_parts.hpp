@@ -24,7 +24,7 @@ struct Triangles {
 /// Triangulates a polygon (its corner positions, in order) by ear clipping in its best-fit plane,
 /// preferring the best-shaped valid ear, so non-convex planar polygons give valid triangles.
 /// Returns #corners - 2 triples of corner positions (0-based), with the polygon's orientation.
-/// Degenerate polygons (zero Newell normal) and polygons with more than 2000 corners get a fan from
+/// Degenerate polygons (zero Newell normal) and polygons with more than 500 corners get a fan from
 /// corner 0 instead.
 std::vector<Triangle> triangulate_polygon(const std::vector<Eigen::Vector3d>& corners);
 

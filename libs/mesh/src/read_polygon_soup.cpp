@@ -56,7 +56,9 @@ std::string load_file(const std::filesystem::path& file) {
   const std::string name = file.string();
   std::error_code ec;
   const auto status = std::filesystem::status(file, ec);
-  if (ec || !std::filesystem::exists(status)) detail::fail_in_file(name, "no such file");
+  if (status.type() == std::filesystem::file_type::not_found)
+    detail::fail_in_file(name, "no such file");
+  if (ec) detail::fail_in_file(name, "cannot be accessed (" + ec.message() + ")");
   if (std::filesystem::is_directory(status))
     detail::fail_in_file(name, "is a directory, not a mesh file");
   std::ifstream in(file, std::ios::binary);

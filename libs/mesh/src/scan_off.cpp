@@ -95,9 +95,11 @@ class OffScanner {
       fail("expected the 3 counts 'vertices faces edges', got " + quoted(trimmed(line_)));
     n_vertices_ = read_count(counts[0], "vertex");
     n_faces_ = read_count(counts[1], "face");
+    // CGAL doubles the edge count in an int (signed overflow beyond INT_MAX / 2).
     std::int64_t edges = 0;
-    if (!parse_int64(counts[2], edges) || edges < INT_MIN || edges > INT_MAX)
-      fail("the edge count " + quoted(counts[2]) + " is not an integer");
+    if (!parse_int64(counts[2], edges) || edges < 0 || edges > INT_MAX / 2)
+      fail("the edge count " + quoted(counts[2]) + " is not an integer in 0.." +
+           std::to_string(INT_MAX / 2));
   }
 
   std::int64_t read_count(std::string_view token, const char* what) const {

@@ -4,6 +4,7 @@
 // a failed ASCII parse it re-reads any file as binary, turning a 4-vertex ASCII facet into garbage
 // coordinates. This scan decides the flavour the way CGAL does and checks it fully.
 
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -12,7 +13,6 @@
 #include <vector>
 
 #include "soup_scan.hpp"
-#include "specquad/core/errors.hpp"
 #include "text_scan.hpp"
 
 namespace specquad::mesh::detail {

@@ -13,7 +13,7 @@ namespace specquad::mesh::detail {
 
 namespace {
 
-constexpr int kMaxEarClippingCorners = 2000;  // O(n^2); larger polygons get a fan
+constexpr int kMaxEarClippingCorners = 500;  // O(n^2) work; larger polygons get a fan
 
 std::vector<Triangle> fan(int n) {
   std::vector<Triangle> out;

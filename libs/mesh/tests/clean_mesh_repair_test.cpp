@@ -197,4 +197,15 @@ TEST_CASE("polygons are triangulated with counts reported", "[mesh][clean]") {
   CHECK(m.F.rows() == 3);
   CHECK(face_areas(m.V, m.F).sum() == Approx(1.5));
   CHECK(has_line(m.report.changes, "triangulated 1 polygons into 2 triangles"));
+  // A triangle with an extra corner on one side: a fan from corner 0 would give a zero-area
+  // triangle (0, 1, 2); ear clipping does not.
+  PolygonSoup mid;
+  for (auto p : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(2, 0, 0),
+                 Eigen::Vector3d(1, 1, 0)})
+    mid.points.push_back(p);
+  mid.polygons = {{0, 1, 2, 3}};
+  const CleanMesh t = clean_mesh(mid, {}, "mid");
+  REQUIRE(t.F.rows() == 2);
+  CHECK(face_areas(t.V, t.F).minCoeff() == Approx(0.5));
+  CHECK(face_normals(t.V, t.F).col(2).minCoeff() == Approx(1.0));
 }

@@ -70,7 +70,7 @@ TEST_CASE("edge_topology of an n x n grid", "[mesh][topology]") {
   }
 }
 
-TEST_CASE("edge_topology rejects a non-manifold edge; boundary_loops of two holes",
+TEST_CASE("edge_topology rejects a non-manifold edge, boundary_loops finds two holes",
           "[mesh][topology]") {
   Eigen::MatrixXi F(3, 3);
   F << 0, 1, 2, 1, 0, 3, 0, 1, 4;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "mesh_test_helpers.hpp"
+#include "specquad/mesh/clean_mesh.hpp"
 #include "specquad/mesh/mesh_io.hpp"
 #include "specquad/testing/testing.hpp"
 
@@ -163,6 +164,20 @@ TEST_CASE("PLY inputs that crash or hang CGAL's reader are clean errors", "[mesh
                "property uchar red\nproperty uchar g\nproperty float green\nproperty uchar blue\n" +
                face + "0 0 0 1 2 0.5 3\n1 0 0 1 2 0.5 3\n0 1 0 1 2 0.5 3\n3 0 1 2\n",
            {"colour.ply:3: ", "colour property 'green'"});
+}
+
+TEST_CASE("PLY indices out of range pass the reader and fail in clean_mesh", "[mesh][read][ply]") {
+  ScratchDir dir("mesh-read-ply-range");
+  const auto file = dir / "range.ply";
+  write_text(file,
+             "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+             "property float z\nelement face 2\nproperty list uchar int vertex_indices\n"
+             "end_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 -1 7\n");
+  const PolygonSoup s = read_polygon_soup(file);
+  REQUIRE(s.polygons.size() == 2);
+  CHECK(s.polygons[1] == std::vector<std::int64_t>{0, -1, 7});
+  expect_error<InvalidInput>([&] { clean_mesh(s, {}, file.string()); },
+                             {"range.ply: face 1 refers to vertex -1", "only 3 vertices"});
 }
 
 TEST_CASE("STL parse errors", "[mesh][read][stl]") {

@@ -70,16 +70,17 @@ TEST_CASE("OFF with comments, blank lines, odd whitespace and colours", "[mesh][
 
 TEST_CASE("OBJ with polygons, slashes, tabs, CRLF and polylines", "[mesh][read][obj]") {
   ScratchDir dir("mesh-read-obj-ok");
-  // An L-shaped hexagon (non-convex, area 3), a quad (area 1) and a triangle: 3 polygons.
+  // An L-shaped hexagon (non-convex, area 3, listed from a corner that does not see all others, so
+  // a fan would fold over), a quad (area 1) and a triangle: 3 polygons.
   write_text(dir / "l.obj",
              "# L shape\nmtllib x.mtl\no thing\nv 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\n"
              "v 0 2 0\r\nvt 0 0\nvn 0 0 1\nv 3 0 0\nv 4 0 0\nv 4 1 0\nv 3 1 0\n"
-             "f 1/1/1 2/1/1 3/1/1 4/1/1 5/1/1 6/1/1\nf 7//1\t8//1\t9//1\t10//1\ns off\n"
+             "f 3/1/1 4/1/1 5/1/1 6/1/1 1/1/1 2/1/1\nf 7//1\t8//1\t9//1\t10//1\ns off\n"
              "l 1 2\nf -4 -3 -1\n");
   const PolygonSoup s = read_polygon_soup(dir / "l.obj");
   REQUIRE(s.points.size() == 10);
   REQUIRE(s.polygons.size() == 3);
-  CHECK(s.polygons[0] == std::vector<std::int64_t>{0, 1, 2, 3, 4, 5});
+  CHECK(s.polygons[0] == std::vector<std::int64_t>{2, 3, 4, 5, 0, 1});
   CHECK(s.polygons[1] == std::vector<std::int64_t>{6, 7, 8, 9});
   CHECK(s.polygons[2] == std::vector<std::int64_t>{6, 7, 9});
   // The triangle duplicates half of the quad's area: drop it to get a valid mesh.
@@ -105,7 +106,7 @@ TEST_CASE("PLY ascii and binary (both byte orders)", "[mesh][read][ply]") {
   check_unit_square(read_polygon_soup(dir / "be.ply"));
 }
 
-TEST_CASE("STL ascii and binary; shared corners are merged by the reader", "[mesh][read][stl]") {
+TEST_CASE("STL ascii and binary, shared corners merged by the reader", "[mesh][read][stl]") {
   ScratchDir dir("mesh-read-stl-ok");
   write_text(dir / "a.stl",
              "solid square\n  facet normal 0 0 1\n    outer loop\n      vertex 0 0 0\n"

@@ -45,7 +45,9 @@ struct CleanMesh {
 };
 
 /// Validates `soup` (from `label`, used in messages) and returns a clean triangle mesh.
-/// Polygons with more than 3 vertices are triangulated (fan from the first vertex, reported).
+/// Polygons with more than 3 vertices are triangulated (ear clipping in the polygon's best-fit
+/// plane, so non-convex planar polygons give valid triangles; reported). Messages number vertices
+/// as in the input (0-based) and faces by input polygon.
 /// Throws InvalidInput for: no vertices or no faces, NaN/Inf coordinates, face index out of range,
 /// faces with fewer than 3 vertices or (without repair) repeated indices or zero area;
 /// TopologyError for non-manifold edges or vertices and (without repair) inconsistent

@@ -27,8 +27,10 @@ struct PolygonSoup {
 /// Reads `file` with CGAL's reader for its format.
 /// Throws InvalidInput (one line naming the file) if it is missing, empty, of unknown format, or
 /// cannot be parsed; for line-based ASCII formats the message gives the first offending line
-/// number ("mesh.off:17: expected 3 coordinates"). Coordinates and indices are not checked here
-/// (see clean_mesh).
+/// number ("mesh.off:17: expected 3 coordinates"). Coordinates and indices are mostly checked by
+/// clean_mesh; only what CGAL's readers cannot represent or would misread is reported here:
+/// non-finite numbers in ASCII files, OFF/OBJ indices out of range, non-finite binary STL
+/// coordinates (NaN breaks CGAL's vertex merging). STL corners are merged by position (CGAL).
 PolygonSoup read_polygon_soup(const std::filesystem::path& file);
 
 /// Writes a mesh by extension (.obj, .off or .ply, ASCII, coordinates with 17 significant digits
