@@ -1,0 +1,88 @@
+#pragma once
+// The Morse-Smale complex of a quasi-eigenfunction: nodes (minima, saddles, maxima), arcs
+// (separatrices, as polylines on the surface) and cells, which are quads min-saddle-max-saddle
+// when f behaves. Topology from the stratified discrete gradient (discrete_gradient.hpp), cells
+// from cutting the surface along the arcs (a barycentric subdivision of the triangles).
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "specquad/msc/discrete_gradient.hpp"
+
+namespace specquad::msc {
+
+enum class NodeType : std::uint8_t { Minimum = 0, Saddle = 1, Maximum = 2 };
+
+/// A critical cell: a vertex (minimum), an edge (saddle) or a face (maximum).
+struct Node {
+  NodeType type;
+  int cell;  ///< vertex, edge or face index
+};
+
+/// A separatrix from a saddle to an extremum.
+struct Arc {
+  int saddle;        ///< node id
+  int extremum;      ///< node id (a minimum for descending arcs, a maximum for ascending ones)
+  bool descending;   ///< along vertices and edges (true) or through faces (false)
+  std::vector<int> cells;  ///< descending: the vertices from the saddle edge's end to the minimum;
+                           ///< ascending: the faces from the saddle's coface to the maximum
+};
+
+/// Kinds of cell, as counted in the manifest.
+enum class CellKind : std::uint8_t {
+  Quad = 0,          ///< min-saddle-max-saddle, four distinct nodes
+  RepeatedNode = 1,  ///< four corners but a node appears twice
+  Bigon = 2,         ///< two sides: two arcs sharing both ends
+  Polygon = 3,       ///< more than four sides
+  NoSaddle = 4,      ///< no saddle on its boundary (e.g. the whole surface)
+};
+std::string cell_kind_name(CellKind k);
+
+/// A cell with its corners in counter-clockwise order (seen from the surface's orientation),
+/// starting at its minimum: m, s, M, s', ... and the arc between consecutive corners.
+struct Cell {
+  CellKind kind = CellKind::Quad;
+  std::vector<int> corners;  ///< node ids
+  std::vector<int> arcs;     ///< arc ids, arcs[k] joins corners[k] and corners[k+1 mod n]
+  int minimum = -1, maximum = -1;
+};
+
+/// Options of extract-msc.
+struct MscOptions {
+  /// Cancel min-saddle and saddle-max pairs whose persistence is below this fraction of the range
+  /// of f. --persistence
+  double persistence = 0.01;
+};
+
+struct MorseSmaleComplex {
+  std::vector<Node> nodes;
+  std::vector<Arc> arcs;
+  std::vector<Cell> cells;
+  std::vector<int> vertex_minimum;  ///< #V: node id of the minimum each vertex flows down to
+  std::vector<int> face_maximum;    ///< #F: node id of the maximum each face flows up to
+  int n_pairs_cancelled = 0;
+  double persistence_threshold = 0.0;  ///< absolute, in units of f
+  std::vector<std::string> warnings;   ///< curve stretches where f does not behave, etc.
+};
+
+/// Computes the complex of f (#V) on the mesh complex (curves and corners included).
+MorseSmaleComplex morse_smale_complex(const MeshComplex& complex, const Eigen::VectorXd& f,
+                                      const MscOptions& options);
+
+// Steps, exposed for tests.
+
+/// The extremum a separatrix starting at `start` reaches: for a vertex, following vertex->edge
+/// pairs down; for a face, following face->edge->other face up. Returns the cells visited.
+std::vector<int> descend(const MeshComplex& c, const DiscreteGradient& g, int vertex);
+std::vector<int> ascend(const MeshComplex& c, const DiscreteGradient& g, int face);
+
+/// Cancels pairs below `threshold` (absolute) in order of persistence, never touching corners and
+/// never pairing across strata (curve cells only with curve cells). Returns the number cancelled.
+int simplify_by_persistence(const MeshComplex& c, const Eigen::VectorXd& f, double threshold,
+                            DiscreteGradient& g);
+
+}  // namespace specquad::msc

@@ -1,0 +1,131 @@
+#include "specquad/msc/morse_smale_complex.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "ms_cells.hpp"
+#include "specquad/core/errors.hpp"
+
+namespace specquad::msc {
+namespace {
+
+/// Critical cells become nodes: minima (by vertex), then saddles (by edge), then maxima (by face).
+void collect_nodes(const MeshComplex& c, const DiscreteGradient& g, MorseSmaleComplex& msc,
+                   std::vector<int>& vertex_node, std::vector<int>& face_node) {
+  vertex_node.assign(c.n_vertices(), -1);
+  face_node.assign(c.n_faces(), -1);
+  for (int v = 0; v < c.n_vertices(); ++v)
+    if (g.vertex_critical(v)) {
+      vertex_node[v] = static_cast<int>(msc.nodes.size());
+      msc.nodes.push_back({NodeType::Minimum, v});
+    }
+  for (int e = 0; e < c.n_edges(); ++e)
+    if (g.edge_critical(e)) msc.nodes.push_back({NodeType::Saddle, e});
+  for (int f = 0; f < c.n_faces(); ++f)
+    if (g.face_critical(f)) {
+      face_node[f] = static_cast<int>(msc.nodes.size());
+      msc.nodes.push_back({NodeType::Maximum, f});
+    }
+}
+
+/// Every saddle's descending arcs (from both ends) and ascending arcs (into each coface).
+void trace_arcs(const MeshComplex& c, const DiscreteGradient& g, MorseSmaleComplex& msc,
+                const std::vector<int>& vertex_node, const std::vector<int>& face_node) {
+  for (std::size_t n = 0; n < msc.nodes.size(); ++n) {
+    if (msc.nodes[n].type != NodeType::Saddle) continue;
+    const int s = msc.nodes[n].cell;
+    for (int k = 0; k < 2; ++k) {
+      std::vector<int> path = descend(c, g, c.topo.E(s, k));
+      msc.arcs.push_back({static_cast<int>(n), vertex_node[path.back()], true, std::move(path)});
+    }
+    for (int k = 0; k < 2; ++k) {
+      const int t = c.topo.EF(s, k);
+      if (t < 0) continue;
+      std::vector<int> path = ascend(c, g, t);
+      if (face_node[path.back()] < 0)
+        throw SolverError("extract-msc: the ascending path from saddle edge " + std::to_string(s) +
+                          " ends at a face that is not a maximum (inconsistent gradient)");
+      msc.arcs.push_back({static_cast<int>(n), face_node[path.back()], false, std::move(path)});
+    }
+  }
+}
+
+/// vertex_minimum and face_maximum, by following each cell's path (memoised).
+void label_manifolds(const MeshComplex& c, const DiscreteGradient& g, MorseSmaleComplex& msc,
+                     const std::vector<int>& vertex_node, const std::vector<int>& face_node) {
+  msc.vertex_minimum.assign(c.n_vertices(), -1);
+  for (int v = 0; v < c.n_vertices(); ++v) {
+    std::vector<int> path;
+    int x = v;
+    while (msc.vertex_minimum[x] < 0 && g.vertex_edge[x] >= 0) {
+      path.push_back(x);
+      x = c.other_vertex(g.vertex_edge[x], x);
+    }
+    const int label = msc.vertex_minimum[x] >= 0 ? msc.vertex_minimum[x] : vertex_node[x];
+    msc.vertex_minimum[x] = label;
+    for (int p : path) msc.vertex_minimum[p] = label;
+  }
+  msc.face_maximum.assign(c.n_faces(), -1);
+  for (int f = 0; f < c.n_faces(); ++f) {
+    std::vector<int> path;
+    int x = f;
+    while (msc.face_maximum[x] < 0 && g.face_edge[x] >= 0) {
+      path.push_back(x);
+      const int next = c.other_face(g.face_edge[x], x);
+      if (next < 0) break;
+      x = next;
+    }
+    const int label = msc.face_maximum[x] >= 0 ? msc.face_maximum[x] : face_node[x];
+    msc.face_maximum[x] = label;
+    for (int p : path) msc.face_maximum[p] = label;
+  }
+}
+
+/// A saddle on a curve next to a corner means f rises from the corner along that curve: the
+/// corner is not a minimum of f there. Reported, not hidden.
+void warn_about_corners(const MeshComplex& c, MorseSmaleComplex& msc) {
+  for (const Node& n : msc.nodes) {
+    if (n.type != NodeType::Saddle || !c.curve_edge[n.cell]) continue;
+    for (int k = 0; k < 2; ++k) {
+      const int v = c.topo.E(n.cell, k);
+      if (c.corner[v])
+        msc.warnings.push_back("curve " + std::to_string(c.edge_curve[n.cell]) + ": f decreases from corner vertex " +
+                          std::to_string(v) + " along the curve (saddle on edge " +
+                          std::to_string(n.cell) + "); the corner is not a minimum of f there");
+    }
+  }
+}
+
+}  // namespace
+
+std::string cell_kind_name(CellKind k) {
+  switch (k) {
+    case CellKind::Quad: return "quad";
+    case CellKind::RepeatedNode: return "repeated_node";
+    case CellKind::Bigon: return "bigon";
+    case CellKind::Polygon: return "polygon";
+    case CellKind::NoSaddle: return "no_saddle";
+  }
+  return "unknown";
+}
+
+MorseSmaleComplex morse_smale_complex(const MeshComplex& c, const Eigen::VectorXd& f,
+                                      const MscOptions& o) {
+  if (f.size() != c.n_vertices())
+    throw InvalidInput("extract-msc: f has " + std::to_string(f.size()) + " values for " +
+                       std::to_string(c.n_vertices()) + " vertices");
+  if (!f.allFinite()) throw InvalidInput("extract-msc: f has a non-finite value");
+  MorseSmaleComplex msc;
+  DiscreteGradient g = discrete_gradient(c, vertex_ranks(f));
+  msc.persistence_threshold = o.persistence * (f.maxCoeff() - f.minCoeff());
+  msc.n_pairs_cancelled = simplify_by_persistence(c, f, msc.persistence_threshold, g);
+  std::vector<int> vertex_node, face_node;
+  collect_nodes(c, g, msc, vertex_node, face_node);
+  trace_arcs(c, g, msc, vertex_node, face_node);
+  label_manifolds(c, g, msc, vertex_node, face_node);
+  detail::build_cells(c, g, msc);
+  warn_about_corners(c, msc);
+  return msc;
+}
+
+}  // namespace specquad::msc
