@@ -28,6 +28,8 @@ DEPENDENCE_TOL ?= 1e-6
 # solve-qe
 SOLVER ?= al-cholmod
 QE_MODE ?= auto
+# extract-msc
+PERSISTENCE ?= 0.01
 # Later stages (used once they exist).
 VIB_ITERS ?= 10
 SUBDIV ?= 1
@@ -41,6 +43,7 @@ PREP_ARGS := --mesh $(INPUT) $(WAVE_ARGS) --density $(DENSITY) --feature-angle $
 
 OPS_ARGS := --max-stencil-condition $(STENCIL_CONDITION) --dependence-tolerance $(DEPENDENCE_TOL)
 QE_ARGS := --solver $(SOLVER) --mode $(QE_MODE)
+MSC_ARGS := --persistence $(PERSISTENCE)
 
 .PHONY: help
 help:
@@ -48,6 +51,6 @@ help:
 	@echo "  MODEL=$(MODEL)  INPUT=$(INPUT)  OUT=$(OUT)"
 	@echo "  LAMBDA=$(LAMBDA)  QUADS=$(QUADS)  DENSITY=$(DENSITY)  FEATURES=$(FEATURES)"
 	@echo "  FEATURE_ANGLE=$(FEATURE_ANGLE)  CORNER_ANGLE=$(CORNER_ANGLE)  MIN_FRAGMENT=$(MIN_FRAGMENT)"
-	@echo "  STENCIL_CONDITION=$(STENCIL_CONDITION)  DEPENDENCE_TOL=$(DEPENDENCE_TOL)  SOLVER=$(SOLVER)  QE_MODE=$(QE_MODE)"
+	@echo "  STENCIL_CONDITION=$(STENCIL_CONDITION)  DEPENDENCE_TOL=$(DEPENDENCE_TOL)  SOLVER=$(SOLVER)  QE_MODE=$(QE_MODE)  PERSISTENCE=$(PERSISTENCE)"
 	@echo "  REFINE=$(REFINE)  REFINE_MU=$(REFINE_MU)  REPAIR=$(REPAIR)  VIB_ITERS=$(VIB_ITERS)  SUBDIV=$(SUBDIV)"
 	@echo "Targets: all (default), $(STATE)/<stage> for stage in $(STAGES), test, build, deps, clean"

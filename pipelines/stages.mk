@@ -1,7 +1,9 @@
 # One target per stage: its state directory. A stage reruns when its input state, its binary or
 # its parameters (recorded in $(STATE)/.params/<stage>) change.
 
-STAGES := prep ops qe vib msc param quad
+# Vibration enhancement is optional: until enhance-vibration exists, extract-msc reads the QE.
+STAGES := prep ops qe $(if $(wildcard apps/enhance-vibration/main.cpp),vib) msc param quad
+MSC_INPUT := $(if $(filter vib,$(STAGES)),vib,qe)
 EXE_prep := prep-features
 EXE_ops := build-operators
 EXE_qe := solve-qe
@@ -25,6 +27,7 @@ ifeq ($(filter test build deps configure clean-build help,$(MAKECMDGOALS)),)
   $(call record_params,prep,$(PREP_ARGS))
   $(call record_params,ops,$(OPS_ARGS))
   $(call record_params,qe,$(QE_ARGS))
+  $(call record_params,msc,$(MSC_ARGS))
 endif
 
 .PHONY: all clean
@@ -51,4 +54,8 @@ $(STATE)/ops: $(STATE)/prep $(call params_file,ops) $(BIN)/build-operators
 
 $(STATE)/qe: $(STATE)/ops $(call params_file,qe) $(BIN)/solve-qe
 	$(BIN)/solve-qe --in $< --out $@ $(QE_ARGS)
+	@touch $@
+
+$(STATE)/msc: $(STATE)/$(MSC_INPUT) $(call params_file,msc) $(BIN)/extract-msc
+	$(BIN)/extract-msc --in $< --out $@ $(MSC_ARGS)
 	@touch $@

@@ -1,0 +1,74 @@
+// extract-msc: qe (or vib) state -> msc state (nodes, arcs, cells, the coarse quad layout).
+// See PIPELINE.md ("Stages") and docs/DESIGN.md ("The msc state").
+
+#include <CLI/CLI.hpp>
+
+#include "msc_state.hpp"
+#include "specquad/core/log.hpp"
+#include "specquad/core/stage_main.hpp"
+
+using namespace specquad;
+
+namespace {
+
+struct Paths {
+  std::string in, out;
+};
+
+void print_summary(const store::Json& m) {
+  log_info("extract-msc: " + std::to_string(m["n_minima"].get<int>()) + " minima, " +
+           std::to_string(m["n_saddles"].get<int>()) + " saddles, " +
+           std::to_string(m["n_maxima"].get<int>()) + " maxima; " +
+           std::to_string(m["n_quad_cells"].get<int>()) + " of " +
+           std::to_string(m["n_cells"].get<int>()) + " cells are quads; Euler " +
+           (m["euler_ok"].get<bool>() ? "ok" : "MISMATCH") + "; feature coverage " +
+           std::to_string(m["feature_coverage"].get<double>()));
+  for (const auto& w : m["warnings"]) log_warning("extract-msc: " + w.get<std::string>());
+}
+
+void run(const Paths& p, const msc::MscOptions& o, const std::string& command) {
+  PhaseTimer timer("extract-msc");
+  timer.start("read states");
+  const store::StateReader qe(p.in);
+  if (qe.stage() != "solve-qe" && qe.stage() != "enhance-vibration")
+    throw InvalidInput(p.in + ": is a " + qe.stage() +
+                       " state, expected solve-qe or enhance-vibration");
+  const auto prep = qe.find_upstream("prep-features");
+  if (!prep) throw InvalidInput(p.in + ": no prep-features state upstream of it");
+  const msc::MscInput in = msc::read_msc_input(qe, *prep);
+  timer.start("morse-smale complex");
+  const msc::MorseSmaleComplex complex = msc::morse_smale_complex(in.complex, in.f, o);
+
+  store::StateWriter state(p.out, "extract-msc");
+  state.timer() = timer;
+  state.timer().start("write state");
+  state.set_command(command);
+  state.parameters() = store::Json{{"persistence", o.persistence}};
+  state.add_input_state("qe", qe);
+  msc::write_msc_state(in, complex, state);
+  state.timer().stop();
+  print_summary(state.metrics());
+  state.commit();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"extract-msc: the Morse-Smale complex of a quasi-eigenfunction (stratified "
+               "discrete gradient: every boundary and feature curve is a chain of arcs, every "
+               "corner a minimum), simplified by persistence, with its cells as the coarse quad "
+               "layout. Reads a solve-qe or enhance-vibration state; writes an msc state.",
+               "extract-msc"};
+  Paths paths;
+  msc::MscOptions options;
+  app.add_option("--in", paths.in, "Input state (solve-qe or enhance-vibration)")->required();
+  app.add_option("--out", paths.out, "Output msc state directory (written atomically)")
+      ->required();
+  app.add_option("--persistence", options.persistence,
+                 "Cancel min-saddle and saddle-max pairs whose persistence is below this "
+                 "fraction of the range of f (corners are never cancelled)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
+  add_common_options(app);
+  return stage_main(app, argc, argv, [&] { run(paths, options, command_line(argc, argv)); });
+}
