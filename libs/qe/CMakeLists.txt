@@ -6,6 +6,7 @@ add_library(specquad_qe
   src/cholmod_factor.cpp
   src/kkt_umfpack.cpp
   src/augmented_cholmod.cpp
+  src/constraint_space.cpp
   src/eigen_mode.cpp)
 target_include_directories(specquad_qe PUBLIC include PRIVATE src)
 target_link_libraries(specquad_qe

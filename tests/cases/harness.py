@@ -70,3 +70,20 @@ def expect(cond: bool, message: str):
 def expect_equal(actual, expected, what: str):
     if actual != expected:
         raise AssertionError(f"{what}: expected {expected!r}, got {actual!r}")
+
+
+def expected_failure(reason: str):
+    """Marks a case that is known not to pass yet: a failure is reported (with the reason) but
+    does not fail the suite; an unexpected pass fails it, so the mark gets removed."""
+    def wrap(fn):
+        def run_case():
+            try:
+                fn()
+            except AssertionError as e:
+                print(f"expected failure ({reason}): {e}")
+                return
+            raise AssertionError(f"{fn.__name__} passed but is marked as an expected failure "
+                                 f"({reason}): remove the mark")
+        run_case.__name__ = fn.__name__
+        return run_case
+    return wrap

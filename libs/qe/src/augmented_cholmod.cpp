@@ -1,45 +1,68 @@
 // The default solver: the KKT system of eq. 13 solved exactly through one supernodal Cholesky
-// factorisation of the augmented Hessian and preconditioned CG on the multipliers.
+// factorisation of the augmented Hessian and deflated, preconditioned CG on the multipliers.
 //
 // For the KKT system [H B^T; B 0][f; nu] = [g; c], adding rho B^T (B f - c) = 0 to the first row
 // gives
-//   K f + B^T nu = g + rho B^T c,   K = H + rho B^T B   (positive definite if the QP is well posed),
+//   K f + B^T nu = g + rho B^T c,   K = H + rho B^T B   (positive definite if the QP is well
+//   posed),
 // so f = K^-1 (g + rho B^T c - B^T nu), and B f = c becomes the #B x #B system
 //   S nu = B K^-1 (g + rho B^T c) - c,   S = B K^-1 B^T,
-// whose residual is exactly B f - c. With G = B H^-1 B^T, S^-1 = rho I + G^-1. The
-// preconditioner approximates G^-1 by h (B B^T)^-1, h = mean diag(H) (H^-1 ~ I/h on the rough
-// stencil rows): P = rho I + h (B B^T)^-1, one small sparse solve per iteration. Without
-// the second term (P = rho I, the plain augmented Lagrangian) nearly dependent rows of B (at
-// corners, where two curves' stencils overlap) give S eigenvalues ~ sigma^2 / h and hundreds of
-// iterations.
+// whose residual is exactly B f - c. K = G^T G with G = [A; sqrt(rho) B], A = L - lambda I, is
+// factorised from G (CholmodFactor::factorize_normal), so H is never formed.
 //
-// B's rows are unit norm here (qe_detail.hpp). rho = kPenaltyScale h: a larger rho clusters the
-// spectrum of P S closer to 1 but makes K worse conditioned; the rounding that costs is removed by
-// iterative refinement of the whole KKT system (each round one more CG solve with the same
-// factors), so the answer agrees with the KKT/UMFPACK one to rounding.
+// The problem is Jacobi-scaled first (qe_detail.hpp): H has a unit diagonal, B unit-norm rows.
+// With Gram = B B^T and G_H = B H^-1 B^T, S^-1 = rho I + G_H^-1. Rows that are nearly linearly
+// dependent (two curves' overlapping stencils at a corner) give Gram, and hence S, eigenvalues
+// down to ~1e-12, which plain CG cannot resolve. So:
+//  * the eigenvectors Y of Gram with eigenvalues below kDeflationThreshold (at most
+//    kMaxDeflation) are deflated: S Y is computed once (one blocked solve) and CG runs on the
+//    S-orthogonal complement (Saad, Yeung, Erhel, Guyomarc'h 2000), and
+//  * the preconditioner approximates G_H^-1 ~ Gram^-1 (H^-1 ~ diag(H)^-1 = I on the rough stencil
+//    rows): P = rho I + (Gram + kGramShift I)^-1, one small sparse solve per iteration.
+//
+// rho = kPenalties[0]: a larger rho clusters P S closer to 1 but makes K worse conditioned; the
+// rounding that costs is removed by iterative refinement of the whole KKT system (each round one
+// more CG solve with the same factors, on the residuals computed with the exact A and B), so the
+// answer agrees with the KKT/UMFPACK one to rounding. Measured on the examples (prep-features
+// --target-quads 1000, 47k-67k vertices, 1900-4600 constraints), CG iterations in all rounds:
+//   rho (scaled)      1e3   1e4   1e5   1e6        deflation threshold 1e-4 / 1e-4 / 1e-5 / 1e-5
+//   star              24    11    7     5
+//   square            17    9     7     5
+//   fandisk, block    5-8   3-4   2-3   2
+//   beetle            38    22    18    12         (needle triangles; KKT rcond 4e-10)
+// with agreement to kkt-umfpack of 1e-11 (beetle: 4e-8 .. 3e-7 for every rho; its KKT system is
+// that ill-conditioned). Without deflation, star does not converge at all (B B^T has eigenvalues
+// down to 2e-12: rows kept by build-operators' dependence tolerance 1e-6).
 
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <cstdlib>
-#include <iostream>
 
+#include <Eigen/Eigenvalues>
+
+#include "constraint_space.hpp"
 #include "qe_detail.hpp"
 #include "specquad/core/errors.hpp"
 
 namespace specquad::qe::detail {
 namespace {
 
-/// rho = kPenaltyScale * mean diag(H).
-constexpr double kPenaltyScale = 100.0;
-/// Regularisation of B B^T (its diagonal is 1) in the preconditioner, used only if B B^T is
-/// numerically singular (exactly dependent rows).
-constexpr double kGramShift = 1e-10;
-/// Iterative refinement: at least one round, at most kMaxRefinements; another round only while
-/// the last correction exceeded kRefinementStop relative to f and was less than half the one
-/// before (beyond that the rounding of the residual itself dominates).
-constexpr int kMaxRefinements = 3;
+/// rho, relative to the scaled H's unit diagonal; the second if K is not numerically positive
+/// definite with the first.
+constexpr double kPenalties[] = {1e5, 1e2};
+constexpr double kGramShift = 1e-6;
+constexpr double kDeflationThreshold = 1e-5;
+constexpr Eigen::Index kMaxDeflation = 64;
+/// The constraint residual is accepted at kRoundingFloor eps sum_j |B_ij f_j| when that exceeds
+/// the requested tolerance (needle triangles give stencil rows with huge entries).
+constexpr double kRoundingFloor = 32.0;
+/// Solves of the KKT system: the first, then refinement rounds. Refinement stops once the
+/// correction is below kRefinementStop relative to f or no longer halves.
+constexpr int kMaxRounds = 5;
 constexpr double kRefinementStop = 1e-10;
+/// CG stops (keeping its best iterate) after this many iterations without a new best residual:
+/// beyond the rounding floor of one round, the next refinement round does better.
+constexpr int kStagnationWindow = 8;
 
 /// G = [A; sqrt(rho) B], so that G^T G = A^T A + rho B^T B = K (row-major, compressed).
 SparseMatrix stacked(const SparseMatrix& A, const SparseMatrix& B, double rho) {
@@ -51,136 +74,188 @@ SparseMatrix stacked(const SparseMatrix& A, const SparseMatrix& B, double rho) {
   return G;
 }
 
-/// The factors and the preconditioned CG of one augmented KKT system.
-class AugmentedKkt {
- public:
-  /// A = L - lambda I (#V x #V), so that H = A^T A; h = mean diag(H); rho the penalty.
-  AugmentedKkt(const SparseMatrix& A, const ScaledConstraints& sc, double h, double rho)
-      : A_(A), sc_(sc), Bt_(sc.B.transpose()), h_(h), rho_(rho), G_(stacked(A, sc.B, rho)),
-        gram_matrix_(to_csc(sc.B * Bt_)) {}
+/// `target`: the tolerance times max|C|, or the rounding floor of B f if that is larger.
+std::string not_converged(double residual, double target, int iterations) {
+  return "al-cholmod did not converge: max|Bf - C| = " + short_number(residual) + " after " +
+         std::to_string(iterations) + " CG iterations (target " + short_number(target) +
+         "); the constraints may be nearly dependent or inconsistent: try --solver kkt-umfpack, "
+         "a larger --max-iterations, or a looser --tolerance";
+}
 
-  /// Numeric factorisations of K = G^T G and of B B^T.
-  void factorize() {
-    try {
-      chol_.factorize_normal(G_, "K = H + rho B^T B");
-    } catch (const SolverError& e) {
-      throw SolverError(std::string(e.what()) +
-                        ": lambda is (nearly) an eigenvalue of L_r with an eigenfunction the "
-                        "constraints do not fix; change --lambda slightly");
-    }
-    try {
-      gram_.factorize(gram_matrix_, "B B^T");
-    } catch (const SolverError&) {  // exactly dependent rows: regularise the preconditioner
-      for (Eigen::Index i = 0; i < gram_matrix_.rows(); ++i)
-        gram_matrix_.coeffRef(i, i) += kGramShift;
-      gram_.factorize(gram_matrix_, "B B^T + eps I");
-    }
+/// The Schur-complement CG on one factorisation of K, with its deflation space.
+class SchurSolver {
+ public:
+  SchurSolver(const CholmodFactor& K, const ScaledProblem& sp, double rho)
+      : K_(K),
+        sp_(sp),
+        Bt_(sp.B.transpose()),
+        rho_(rho),
+        space_(sp.B, kGramShift, kDeflationThreshold, kMaxDeflation) {
+    const Eigen::MatrixXd& Y = space_.deflation_basis();
+    if (Y.cols() == 0) return;
+    U_ = K_.solve_columns(Eigen::MatrixXd(Bt_ * Y));  // K^-1 B^T Y
+    Z_ = sp.B * U_;                                   // S Y
+    const Eigen::MatrixXd E = 0.5 * (Y.transpose() * Z_ + Z_.transpose() * Y);
+    // Pseudo-inverse: exactly dependent rows make S, hence E, singular.
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(E);
+    const double cutoff = 1e-14 * eig.eigenvalues().cwiseAbs().maxCoeff();
+    const Eigen::VectorXd inverse =
+        eig.eigenvalues().unaryExpr([cutoff](double e) { return e > cutoff ? 1.0 / e : 0.0; });
+    E_pinv_ = eig.eigenvectors() * inverse.asDiagonal() * eig.eigenvectors().transpose();
   }
 
-  const CholmodFactor& factor() const { return chol_; }
+  Eigen::Index n_deflated() const { return space_.deflation_basis().cols(); }
 
-  /// Solves [H B^T; B 0][f; nu] = [g; c] until max|row_norm (B f - c)| <= target; adds the
-  /// iterations to `iterations`, throws SolverError once it exceeds `max_iterations`.
+  /// Solves [H B^T; B 0][f; nu] = [g; c] until max|row_norm (B f - c)| <= target or CG
+  /// stagnates; returns the best iterate. Throws SolverError once `iterations` (the running
+  /// total) reaches `max_iterations`.
   void solve(const Eigen::VectorXd& g, const Eigen::VectorXd& c, double target, int max_iterations,
              Eigen::VectorXd& f, Eigen::VectorXd& nu, int& iterations) const {
-    const SparseMatrix& B = sc_.B;
-    f = chol_.solve(Eigen::VectorXd(g + rho_ * (Bt_ * c)));
+    const SparseMatrix& B = sp_.B;
+    const Eigen::MatrixXd& Y = space_.deflation_basis();
+    f = K_.solve(Eigen::VectorXd(g + rho_ * (Bt_ * c)));
     nu = Eigen::VectorXd::Zero(B.rows());
     Eigen::VectorXd r = B * f - c;  // = rhs - S nu
+    if (Y.cols() > 0) {             // start S-orthogonal to the deflation space
+      const Eigen::VectorXd coarse = E_pinv_ * (Y.transpose() * r);
+      nu += Y * coarse;
+      f -= U_ * coarse;
+      r = B * f - c;
+    }
     double residual = unscaled(r);
+    Eigen::VectorXd best_f = f, best_nu = nu;
+    double best = residual;
+    int since_best = 0;
     Eigen::VectorXd z = precondition(r);
-    Eigen::VectorXd p = z;
+    Eigen::VectorXd p = deflate(z);
     double rz = r.dot(z);
-    while (residual > target) {
-      if (iterations >= max_iterations)
-        throw SolverError(not_converged(residual, target, iterations));
-      const Eigen::VectorXd w = chol_.solve(Eigen::VectorXd(Bt_ * p));  // K^-1 B^T p
-      const Eigen::VectorXd q = B * w;                                 // S p
+    while (residual > target && since_best < kStagnationWindow) {
+      if (iterations >= max_iterations) throw SolverError(not_converged(best, target, iterations));
+      const Eigen::VectorXd w = K_.solve(Eigen::VectorXd(Bt_ * p));  // K^-1 B^T p
+      const Eigen::VectorXd q = B * w;                               // S p
       const double pq = p.dot(q);
-      if (!(pq > 0.0) || !std::isfinite(pq))
-        throw SolverError("al-cholmod: the Schur complement B K^-1 B^T is singular (p^T S p = " +
-                          short_number(pq) + " at iteration " + std::to_string(iterations) +
-                          "); the constraints are dependent: try --solver kkt-umfpack");
+      ++iterations;
+      if (!(pq > 0.0) || !std::isfinite(pq)) break;  // S is singular along p: keep the best
       const double alpha = rz / pq;
       nu += alpha * p;
       f -= alpha * w;
       r = B * f - c;
       residual = unscaled(r);
+      if (residual < best) {
+        best = residual, best_f = f, best_nu = nu, since_best = 0;
+      } else {
+        ++since_best;
+      }
       z = precondition(r);
       const double rz_next = r.dot(z);
-      p = z + (rz_next / rz) * p;
+      p = deflate(z) + (rz_next / rz) * p;
       rz = rz_next;
-      ++iterations;
     }
+    f = std::move(best_f);
+    nu = std::move(best_nu);
   }
 
-  /// The KKT residual's first block for g = 0: -(H f + B^T nu).
+  /// The rounding error of computing the residual B f - C for this f, in the caller's units:
+  /// kRoundingFloor eps max_i row_norm_i sum_j |B_ij f_j|. No solver can certify less.
+  double rounding_floor(const Eigen::VectorXd& f) const {
+    if (sp_.B.rows() == 0) return 0.0;
+    const Eigen::VectorXd magnitude = sp_.B.cwiseAbs() * f.cwiseAbs();
+    return kRoundingFloor * std::numeric_limits<double>::epsilon() *
+           sp_.row_norm.cwiseProduct(magnitude).maxCoeff();
+  }
+
+  /// The KKT residual's first block for g = 0: -(H f + B^T nu), H = A^T A.
   Eigen::VectorXd stationarity_defect(const Eigen::VectorXd& f, const Eigen::VectorXd& nu) const {
-    return -(A_.transpose() * (A_ * f) + Bt_ * nu);
+    return -(sp_.A.transpose() * (sp_.A * f) + Bt_ * nu);
+  }
+
+  /// max_i |b_i| |r_i|: a scaled residual in the caller's (unscaled) constraint units.
+  double unscaled(const Eigen::VectorXd& r) const {
+    return r.size() ? sp_.row_norm.cwiseProduct(r).cwiseAbs().maxCoeff() : 0.0;
   }
 
  private:
-  /// max_i |b_i| |r_i|: the residual in the caller's (unscaled) constraint units.
-  double unscaled(const Eigen::VectorXd& r) const {
-    return r.size() ? sc_.row_norm.cwiseProduct(r).cwiseAbs().maxCoeff() : 0.0;
-  }
   Eigen::VectorXd precondition(const Eigen::VectorXd& r) const {
-    return rho_ * r + h_ * gram_.solve(r);
+    return rho_ * r + space_.gram_solve(r);
   }
-  static std::string not_converged(double residual, double target, int iterations) {
-    return "al-cholmod did not converge: max|Bf - C| = " + short_number(residual) + " after " +
-           std::to_string(iterations) + " CG iterations (target " + short_number(target) +
-           "); the constraints may be nearly dependent or inconsistent: try --solver "
-           "kkt-umfpack, a larger --max-iterations, or a looser --tolerance";
+  /// z - Y E^+ (S Y)^T z: removes z's S-component along the deflation space.
+  Eigen::VectorXd deflate(const Eigen::VectorXd& z) const {
+    if (Z_.cols() == 0) return z;
+    return z - space_.deflation_basis() * (E_pinv_ * (Z_.transpose() * z));
   }
 
-  const SparseMatrix& A_;
-  const ScaledConstraints& sc_;
+  const CholmodFactor& K_;
+  const ScaledProblem& sp_;
   SparseMatrix Bt_;
-  double h_, rho_;
-  SparseMatrix G_;
-  CscMatrix gram_matrix_;
-  CholmodFactor chol_{CholmodFactor::Method::SupernodalLLT, CholmodFactor::Ordering::Amd};
-  CholmodFactor gram_{CholmodFactor::Method::SupernodalLLT, CholmodFactor::Ordering::Amd};
+  double rho_;
+  ConstraintSpace space_;
+  Eigen::MatrixXd U_, Z_, E_pinv_;
 };
+
+/// Factorises K = G^T G with the first penalty of kPenalties for which it is numerically
+/// positive definite (a huge rho can swamp a small but positive curvature of H along the
+/// constraints' null space); returns that rho, and G. The first attempt also does the symbolic
+/// analysis (every G has the same pattern). Throws SolverError if none works: then H
+/// itself is singular on the null space of B.
+double factorize_augmented(CholmodFactor& chol, const ScaledProblem& sp, SparseMatrix& G) {
+  std::string failure;
+  for (double rho : kPenalties) {
+    G = stacked(sp.A, sp.B, rho);
+    try {
+      chol.factorize_normal(G, "K = H + rho B^T B (rho " + short_number(rho) + ")");
+      return rho;
+    } catch (const SolverError& e) {
+      failure = e.what();
+    }
+  }
+  throw SolverError(failure +
+                    ": lambda is (nearly) an eigenvalue of L_r with an eigenfunction the "
+                    "constraints do not fix; change --lambda slightly");
+}
 
 }  // namespace
 
-QeResult solve_augmented_cholmod(const SparseMatrix& A, const ScaledConstraints& sc,
-                                 const QeProblem& problem, const QeOptions& options) {
+QeResult solve_augmented_cholmod(const ScaledProblem& sp, double target, int max_iterations) {
   QeResult result;
   auto start = std::chrono::steady_clock::now();
-  const double h = mean_hessian_diagonal(A);
-  const double rho = kPenaltyScale * h;
+  CholmodFactor chol(CholmodFactor::Method::SupernodalLLT, CholmodFactor::Ordering::Amd);
+  SparseMatrix G;
+  const double rho = factorize_augmented(chol, sp, G);
   result.penalty = rho;
-  AugmentedKkt kkt(A, sc, h, rho);
-  result.assemble_seconds = seconds_since(start);
-
-  start = std::chrono::steady_clock::now();
-  kkt.factorize();
   result.factor_seconds = seconds_since(start);
-  result.factor_nnz = kkt.factor().factor_nnz();
-  result.rcond = kkt.factor().rcond();
-  result.ordering = kkt.factor().ordering();
+  result.factor_nnz = chol.factor_nnz();
+  result.rcond = chol.rcond();
+  result.ordering = chol.ordering();
 
   start = std::chrono::steady_clock::now();
-  const double target = options.tolerance * problem.C.cwiseAbs().maxCoeff();
-  Eigen::VectorXd f, nu, df, dnu;
+  const SchurSolver schur(chol, sp, rho);
+  const Eigen::Index n = sp.A.rows();
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(n), nu = Eigen::VectorXd::Zero(sp.B.rows());
+  Eigen::VectorXd df, dnu;
   int iterations = 0;
-  kkt.solve(Eigen::VectorXd::Zero(A.rows()), sc.C, target, options.max_iterations, f, nu,
-            iterations);
+  double residual = std::numeric_limits<double>::infinity();
   double last_correction = std::numeric_limits<double>::infinity();
-  for (int round = 0; round < kMaxRefinements; ++round) {
-    kkt.solve(kkt.stationarity_defect(f, nu), sc.C - sc.B * f, target, options.max_iterations, df,
-              dnu, iterations);
+  double accepted = target;
+  for (int round = 0; round < kMaxRounds; ++round) {
+    const Eigen::VectorXd g =
+        round == 0 ? Eigen::VectorXd::Zero(n) : schur.stationarity_defect(f, nu);
+    // The residual cannot be computed more accurately than its rounding error.
+    const double goal = std::max(target, round == 0 ? 0.0 : schur.rounding_floor(f));
+    schur.solve(g, sp.C - sp.B * f, goal, max_iterations, df, dnu, iterations);
     f += df;
     nu += dnu;
-    const double correction = df.norm() / f.norm();
-    if (correction <= kRefinementStop || correction > 0.5 * last_correction) break;
-    last_correction = correction;
+    residual = schur.unscaled(sp.B * f - sp.C);
+    const double correction = df.norm() / std::max(f.norm(), 1e-300);
+    accepted = std::max(target, schur.rounding_floor(f));
+    if (round > 0 && residual <= accepted &&
+        (correction <= kRefinementStop || correction > 0.5 * last_correction))
+      break;
+    last_correction = round > 0 ? correction : last_correction;
   }
+  if (!(residual <= accepted)) throw SolverError(not_converged(residual, accepted, iterations));
   result.f = std::move(f);
   result.iterations = iterations;
+  result.n_deflated = static_cast<int>(schur.n_deflated());
   result.solve_seconds = seconds_since(start);
   return result;
 }

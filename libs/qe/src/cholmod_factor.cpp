@@ -155,8 +155,8 @@ void analyze_view(cholmod_sparse& a, CholmodFactor::State& state) {
   state.free_factor();
   state.factor = cholmod_l_analyze(&a, &state.common);
   if (!state.factor || state.common.status < CHOLMOD_OK)
-    throw SolverError("CHOLMOD symbolic analysis of a " + std::to_string(a.nrow) +
-                      " x " + std::to_string(a.nrow) +
+    throw SolverError("CHOLMOD symbolic analysis of a " + std::to_string(a.nrow) + " x " +
+                      std::to_string(a.nrow) +
                       " matrix failed: " + status_text(state.common.status));
 }
 
@@ -246,7 +246,9 @@ Eigen::VectorXd CholmodFactor::solve(const Eigen::Ref<const Eigen::VectorXd>& b)
   return solve_columns(b);
 }
 
-bool CholmodFactor::factorized() const { return state_->factorized; }
+bool CholmodFactor::factorized() const {
+  return state_->factorized;
+}
 
 std::int64_t CholmodFactor::rows() const {
   return state_->factor ? static_cast<std::int64_t>(state_->factor->n) : 0;
@@ -267,7 +269,9 @@ double CholmodFactor::rcond() const {
   return cholmod_l_rcond(state_->factor, &state_->common);
 }
 
-double CholmodFactor::factor_flops() const { return state_->factor ? state_->common.fl : 0.0; }
+double CholmodFactor::factor_flops() const {
+  return state_->factor ? state_->common.fl : 0.0;
+}
 
 std::string CholmodFactor::ordering() const {
   if (!state_->factor) return "none";

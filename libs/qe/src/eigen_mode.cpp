@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "qe_detail.hpp"
 #include "specquad/core/errors.hpp"
@@ -36,8 +37,9 @@ class ShiftInvertOp {
   Eigen::Index rows() const { return minus_w_.rows(); }
   Eigen::Index cols() const { return minus_w_.rows(); }
 
-  /// Factorises A - sigma B; on a zero pivot retries once with sigma moved by kShiftNudge.
-  void set_shift(double sigma) {
+  /// Factorises A - sigma B, or A - sigma' B with sigma' = sigma moved by kShiftNudge if that
+  /// has a zero pivot; returns the shift factorised (Spectra must be given exactly that one).
+  double prepare(double sigma) {
     const auto start = std::chrono::steady_clock::now();
     try {
       factorize(sigma);
@@ -45,6 +47,12 @@ class ShiftInvertOp {
       factorize(sigma * (1.0 + kShiftNudge) + kShiftNudge);
     }
     factor_seconds_ += seconds_since(start);
+    return factorised_shift_;
+  }
+
+  /// Spectra's hook: refactorises only if `sigma` is not the shift already factorised.
+  void set_shift(double sigma) {
+    if (sigma != factorised_shift_) prepare(sigma);
   }
 
   void perform_op(const double* x_in, double* y_out) const {
@@ -61,12 +69,14 @@ class ShiftInvertOp {
     for (Eigen::Index j = 0; j < shifted.cols(); ++j) shifted.coeffRef(j, j) -= sigma * mass_[j];
     shifted.makeCompressed();
     factor_.factorize(shifted, "A - sigma M = -W + lambda M");
+    factorised_shift_ = sigma;
   }
 
   CscMatrix minus_w_;
   Eigen::VectorXd mass_;
   CholmodFactor factor_;
   double factor_seconds_ = 0.0;
+  double factorised_shift_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// y = diag(mass) x: Spectra's BOpType.
@@ -100,15 +110,15 @@ Eigen::VectorXd normalised(Eigen::VectorXd f, const Eigen::VectorXd& mass) {
 QeResult solve_eigen_mode(const QeProblem& problem) {
   QeResult result;
   const Eigen::Index n = problem.W.rows();
-  const double sigma = -problem.lambda;
   ShiftInvertOp op(problem.W, problem.mass);
+  const auto start = std::chrono::steady_clock::now();
+  const double sigma = op.prepare(-problem.lambda);
   MassOp mass_op(problem.mass);
   const Eigen::Index nev = std::min<Eigen::Index>(kWantedEigenpairs, n - 2);
   const Eigen::Index ncv = std::min<Eigen::Index>(n, std::max(kLanczosVectors, 2 * nev + 1));
 
-  const auto start = std::chrono::steady_clock::now();
   Spectra::SymGEigsShiftSolver<ShiftInvertOp, MassOp, Spectra::GEigsMode::ShiftInvert> eigs(
-      op, mass_op, nev, ncv, sigma);  // factorises A - sigma B
+      op, mass_op, nev, ncv, sigma);  // A - sigma B is factorised already
   eigs.init();
   const Eigen::Index n_converged =
       eigs.compute(Spectra::SortRule::LargestMagn, kMaxRestarts, kEigenTolerance);
@@ -121,7 +131,8 @@ QeResult solve_eigen_mode(const QeProblem& problem) {
   const Eigen::MatrixXd vectors = eigs.eigenvectors();
   Eigen::Index nearest = 0;
   for (Eigen::Index k = 1; k < values.size(); ++k)
-    if (std::abs(values[k] - sigma) < std::abs(values[nearest] - sigma)) nearest = k;
+    if (std::abs(values[k] + problem.lambda) < std::abs(values[nearest] + problem.lambda))
+      nearest = k;
 
   result.eigenvalue = -values[nearest];
   result.f = normalised(vectors.col(nearest), problem.mass);

@@ -1,10 +1,7 @@
 // The reference solver: the paper's KKT system (eq. 13) factorised by UMFPACK.
 //
-// With B's rows scaled to unit norm (qe_detail.hpp) and the multiplier rescaled by s = rho (the
-// mean diagonal of H, so that both blocks have the same magnitude), the system is
-//   [ H     s B^T ] [ f      ]   [ 0   ]
-//   [ s B   0     ] [ nu / s ] = [ s C ]
-// which has the same f as eq. 13.
+// It is solved for the Jacobi-scaled problem (qe_detail.hpp: H with a unit diagonal, B's rows of
+// unit norm), which has the same f as eq. 13 and is far better conditioned.
 
 #include <umfpack.h>
 
@@ -28,8 +25,8 @@ struct UmfpackObjects {
   }
 };
 
-/// The (n+m) x (n+m) KKT matrix, column-major.
-CscMatrix kkt_matrix(const SparseMatrix& H, const SparseMatrix& B, double s) {
+/// The (n+m) x (n+m) KKT matrix [H B^T; B 0], column-major.
+CscMatrix kkt_matrix(const SparseMatrix& H, const SparseMatrix& B) {
   const Eigen::Index n = H.rows(), m = B.rows();
   std::vector<Eigen::Triplet<double, std::int64_t>> entries;
   entries.reserve(static_cast<std::size_t>(H.nonZeros() + 2 * B.nonZeros()));
@@ -38,14 +35,17 @@ CscMatrix kkt_matrix(const SparseMatrix& H, const SparseMatrix& B, double s) {
       entries.emplace_back(it.row(), it.col(), it.value());
   for (Eigen::Index r = 0; r < B.outerSize(); ++r)
     for (SparseMatrix::InnerIterator it(B, r); it; ++it) {
-      entries.emplace_back(n + it.row(), it.col(), s * it.value());
-      entries.emplace_back(it.col(), n + it.row(), s * it.value());
+      entries.emplace_back(n + it.row(), it.col(), it.value());
+      entries.emplace_back(it.col(), n + it.row(), it.value());
     }
   CscMatrix kkt(n + m, n + m);
   kkt.setFromTriplets(entries.begin(), entries.end());
   kkt.makeCompressed();
   return kkt;
 }
+
+/// A direct solve's constraint residual above this (relative to max|C|) is an error.
+constexpr double kAcceptedResidual = 1e-6;
 
 std::string umfpack_status_text(int status) {
   switch (status) {
@@ -65,15 +65,13 @@ const char* kKktAdvice =
 
 }  // namespace
 
-QeResult solve_kkt_umfpack(const SparseMatrix& A, const ScaledConstraints& sc,
-                           const QeOptions& options) {
+QeResult solve_kkt_umfpack(const ScaledProblem& sp, double target) {
   QeResult result;
   auto start = std::chrono::steady_clock::now();
-  SparseMatrix H = SparseMatrix(A.transpose()) * A;
+  SparseMatrix H = SparseMatrix(sp.A.transpose()) * sp.A;
   H.makeCompressed();
-  const Eigen::Index n = H.rows(), m = sc.B.rows();
-  const double s = mean_hessian_diagonal(A);
-  const CscMatrix kkt = kkt_matrix(H, sc.B, s);
+  const Eigen::Index n = H.rows(), m = sp.B.rows();
+  const CscMatrix kkt = kkt_matrix(H, sp.B);
   result.assemble_seconds = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
@@ -104,7 +102,7 @@ QeResult solve_kkt_umfpack(const SparseMatrix& A, const ScaledConstraints& sc,
 
   start = std::chrono::steady_clock::now();
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(size);
-  rhs.tail(m) = s * sc.C;
+  rhs.tail(m) = sp.C;
   Eigen::VectorXd solution(size);
   status = umfpack_dl_solve(UMFPACK_A, p, i, x, solution.data(), rhs.data(), objects.numeric,
                             control, info);
@@ -116,12 +114,12 @@ QeResult solve_kkt_umfpack(const SparseMatrix& A, const ScaledConstraints& sc,
     throw SolverError("UMFPACK: the KKT solution is not finite (rcond " +
                       short_number(result.rcond) + "): " + kKktAdvice);
   // A direct solve cannot iterate to a tolerance; refuse only a clearly wrong answer.
-  const double residual = (sc.B * result.f - sc.C).cwiseAbs().maxCoeff();
-  const double scale = std::max(sc.C.cwiseAbs().maxCoeff(), 1e-300);
-  if (residual > std::max(1e-6, options.tolerance) * scale)
-    throw SolverError("UMFPACK: the KKT solution misses the constraints by " +
-                      short_number(residual / scale) + " relative (rcond " +
-                      short_number(result.rcond) + "): " + kKktAdvice);
+  const double residual = sp.row_norm.cwiseProduct(sp.B * result.f - sp.C).cwiseAbs().maxCoeff();
+  const double scale = sp.row_norm.cwiseProduct(sp.C).cwiseAbs().maxCoeff();
+  if (residual > std::max(target, kAcceptedResidual * scale))
+    throw SolverError("UMFPACK: the KKT solution misses the constraints by max|Bf - C| = " +
+                      short_number(residual) + " (rcond " + short_number(result.rcond) +
+                      "): " + kKktAdvice);
   result.iterations = 1;
   result.solve_seconds = seconds_since(start);
   return result;

@@ -2,29 +2,29 @@
 // Internals shared by the QE solvers (not installed; libs/qe/src only).
 
 #include <chrono>
+#include <string>
 
 #include "specquad/qe/cholmod_factor.hpp"
 #include "specquad/qe/quasi_eigenfunction.hpp"
 
 namespace specquad::qe::detail {
 
-/// B with every row scaled to unit Euclidean norm, C scaled alike: D B f = D C, D = diag(1/|b_i|).
-/// Row scaling changes neither the feasible set nor the minimiser.
-struct ScaledConstraints {
-  SparseMatrix B;            ///< #B x #V, unit-norm rows
-  Eigen::VectorXd C;         ///< #B
-  Eigen::VectorXd row_norm;  ///< #B: |b_i| of the input rows
+/// The constrained problem after symmetric diagonal (Jacobi) scaling: with D = diag(H), the
+/// unknowns are g = D^1/2 f, so that H' = D^-1/2 H D^-1/2 has a unit diagonal, and the
+/// constraint rows of B D^-1/2 are scaled to unit norm. Neither changes the minimiser; both make
+/// one penalty weight and one preconditioner fit everywhere (diag H spans seven orders of
+/// magnitude on meshes with needle triangles: L_r's rows scale with 1 / (area r)).
+struct ScaledProblem {
+  SparseMatrix A;                ///< #V x #V: (L - lambda I) D^-1/2, so H' = A^T A
+  SparseMatrix B;                ///< #B x #V: unit-norm rows of B D^-1/2
+  Eigen::VectorXd C;             ///< #B, scaled like B's rows
+  Eigen::VectorXd row_norm;      ///< #B: |row of B D^-1/2|; residual_i = row_norm_i (B g - C)_i
+  Eigen::VectorXd column_scale;  ///< #V: D^-1/2, so f = column_scale .* g
 };
 
-/// Scales `B` (#B x #V) and `C` (#B). Throws InvalidInput naming the first empty row.
-ScaledConstraints scale_constraints(const SparseMatrix& B, const Eigen::VectorXd& C);
-
-/// A = L - lambda I (#V x #V, row-major), so that H = A^T A (eq. 14).
-SparseMatrix shifted_operator(const SparseMatrix& L, double lambda);
-
-/// mean diag(H) = ||A||_F^2 / #V for H = A^T A: the typical curvature of the energy along one
-/// unknown; the solvers scale the constraint block to it.
-double mean_hessian_diagonal(const SparseMatrix& A);
+/// Scales (L - lambda I) and (B, C) as above. Throws InvalidInput naming the first empty row of B.
+ScaledProblem equilibrate(const SparseMatrix& L, double lambda, const SparseMatrix& B,
+                          const Eigen::VectorXd& C);
 
 /// max_i |(B f - C)_i| with the caller's (unscaled) B and C; 0 if B has no rows.
 double constraint_residual_max(const SparseMatrix& B, const Eigen::VectorXd& C,
@@ -36,12 +36,11 @@ double qe_energy(const SparseMatrix& L, double lambda, const Eigen::VectorXd& f)
 /// A symmetric row-major matrix as CHOLMOD's column-major input (same entries).
 CscMatrix to_csc(const SparseMatrix& symmetric);
 
-/// The constrained solvers, for A = shifted_operator(L, lambda). The result has f, iterations,
-/// timings, factor_nnz and rcond filled (energy and residual are filled by the caller).
-QeResult solve_kkt_umfpack(const SparseMatrix& A, const ScaledConstraints& sc,
-                           const QeOptions& options);
-QeResult solve_augmented_cholmod(const SparseMatrix& A, const ScaledConstraints& sc,
-                                 const QeProblem& problem, const QeOptions& options);
+/// The constrained solvers on the scaled problem. They return g (f = column_scale .* g) with
+/// iterations, timings, factor_nnz and rcond filled; energy and residual are the caller's.
+/// `target` bounds max_i row_norm_i |(B g - C)_i| = max|B f - C| in the caller's units.
+QeResult solve_kkt_umfpack(const ScaledProblem& sp, double target);
+QeResult solve_augmented_cholmod(const ScaledProblem& sp, double target, int max_iterations);
 
 /// The eigen mode: the eigenpair of W f = mu M f with mu nearest lambda (f, eigenvalue, timings).
 QeResult solve_eigen_mode(const QeProblem& problem);

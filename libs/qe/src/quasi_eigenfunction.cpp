@@ -59,8 +59,9 @@ void validate_constrained(const QeProblem& p) {
     throw InvalidInput("solve-qe: C has " + std::to_string(p.C.size()) + " entries, B has " +
                        std::to_string(p.B.rows()) + " rows");
   if (p.B.rows() == 0)
-    throw InvalidInput("solve-qe: mode constrained needs constraints but B has 0 rows; "
-                       "use --mode eigen (or auto) for a surface without boundary or features");
+    throw InvalidInput(
+        "solve-qe: mode constrained needs constraints but B has 0 rows; "
+        "use --mode eigen (or auto) for a surface without boundary or features");
   check_finite(p.B, "B");
   check_finite(p.C, "C");
 }
@@ -121,7 +122,9 @@ Mode parse_mode(const std::string& name) {
 }
 
 SparseMatrix qe_hessian(const SparseMatrix& L, double lambda) {
-  const SparseMatrix A = detail::shifted_operator(L, lambda);
+  SparseMatrix identity(L.rows(), L.cols());
+  identity.setIdentity();
+  const SparseMatrix A = L - lambda * identity;
   SparseMatrix H = SparseMatrix(A.transpose()) * A;
   H.makeCompressed();
   return H;
@@ -138,12 +141,14 @@ QeResult solve_quasi_eigenfunction(const QeProblem& problem, const QeOptions& op
   } else {
     validate_constrained(problem);
     const auto start = std::chrono::steady_clock::now();
-    const detail::ScaledConstraints sc = detail::scale_constraints(problem.B, problem.C);
-    const SparseMatrix A = detail::shifted_operator(problem.L, problem.lambda);
+    const detail::ScaledProblem sp =
+        detail::equilibrate(problem.L, problem.lambda, problem.B, problem.C);
     const double prepare_seconds = detail::seconds_since(start);
+    const double target = options.tolerance * problem.C.cwiseAbs().maxCoeff();
     result = options.solver == Solver::KktUmfpack
-                 ? detail::solve_kkt_umfpack(A, sc, options)
-                 : detail::solve_augmented_cholmod(A, sc, problem, options);
+                 ? detail::solve_kkt_umfpack(sp, target)
+                 : detail::solve_augmented_cholmod(sp, target, options.max_iterations);
+    result.f = sp.column_scale.cwiseProduct(result.f);
     result.assemble_seconds += prepare_seconds;
     result.constraint_residual_max =
         detail::constraint_residual_max(problem.B, problem.C, result.f);
@@ -157,38 +162,38 @@ QeResult solve_quasi_eigenfunction(const QeProblem& problem, const QeOptions& op
 
 namespace detail {
 
-ScaledConstraints scale_constraints(const SparseMatrix& B, const Eigen::VectorXd& C) {
-  ScaledConstraints sc;
-  sc.B = B;
-  sc.B.makeCompressed();
-  sc.C = C;
-  sc.row_norm.resize(B.rows());
-  for (Eigen::Index r = 0; r < sc.B.outerSize(); ++r) {
+ScaledProblem equilibrate(const SparseMatrix& L, double lambda, const SparseMatrix& B,
+                          const Eigen::VectorXd& C) {
+  ScaledProblem sp;
+  SparseMatrix identity(L.rows(), L.cols());
+  identity.setIdentity();
+  const SparseMatrix A = L - lambda * identity;
+  // diag(H)_j = |column j of A|^2.
+  Eigen::VectorXd column_norm2 = Eigen::VectorXd::Zero(L.cols());
+  for (Eigen::Index r = 0; r < A.outerSize(); ++r)
+    for (SparseMatrix::InnerIterator it(A, r); it; ++it)
+      column_norm2[it.col()] += it.value() * it.value();
+  sp.column_scale =
+      column_norm2.unaryExpr([](double d) { return d > 0.0 ? 1.0 / std::sqrt(d) : 1.0; });
+  sp.A = A * sp.column_scale.asDiagonal();
+  sp.A.makeCompressed();
+  sp.B = B * sp.column_scale.asDiagonal();
+  sp.B.makeCompressed();
+  sp.C = C;
+  sp.row_norm.resize(B.rows());
+  for (Eigen::Index r = 0; r < sp.B.outerSize(); ++r) {
     double sum = 0.0;
-    for (SparseMatrix::InnerIterator it(sc.B, r); it; ++it) sum += it.value() * it.value();
+    for (SparseMatrix::InnerIterator it(sp.B, r); it; ++it) sum += it.value() * it.value();
     const double norm = std::sqrt(sum);
     if (!(norm > 0.0))
       throw InvalidInput("solve-qe: constraint row " + std::to_string(r) +
-                         " of B is empty (all zeros); C[" + std::to_string(r) + "] = " +
-                         std::to_string(C[r]) + " can never be met or is redundant");
-    sc.row_norm[r] = norm;
-    for (SparseMatrix::InnerIterator it(sc.B, r); it; ++it) it.valueRef() /= norm;
-    sc.C[r] /= norm;
+                         " of B is empty (all zeros); C[" + std::to_string(r) +
+                         "] = " + std::to_string(C[r]) + " can never be met or is redundant");
+    sp.row_norm[r] = norm;
+    for (SparseMatrix::InnerIterator it(sp.B, r); it; ++it) it.valueRef() /= norm;
+    sp.C[r] /= norm;
   }
-  return sc;
-}
-
-SparseMatrix shifted_operator(const SparseMatrix& L, double lambda) {
-  SparseMatrix identity(L.rows(), L.cols());
-  identity.setIdentity();
-  SparseMatrix A = L - lambda * identity;
-  A.makeCompressed();
-  return A;
-}
-
-double mean_hessian_diagonal(const SparseMatrix& A) {
-  const double mean = A.squaredNorm() / static_cast<double>(A.cols());
-  return mean > 0.0 ? mean : 1.0;
+  return sp;
 }
 
 double constraint_residual_max(const SparseMatrix& B, const Eigen::VectorXd& C,

@@ -73,7 +73,9 @@ inline QeProblem fd_1d_problem(int N, double lambda) {
 }
 
 /// The continuous QE of the 1D model at lambda = -k^2 with k = n pi: -cos(k u) / (k^2 cos k).
-inline double exact_1d(double u, double k) { return -std::cos(k * u) / (k * k * std::cos(k)); }
+inline double exact_1d(double u, double k) {
+  return -std::cos(k * u) / (k * k * std::cos(k));
+}
 
 /// Removes the rows of p.B (and p.C) that depend linearly on earlier rows (modified Gram-Schmidt,
 /// twice, on dense rows; relative tolerance 1e-9). Small problems only.
@@ -112,8 +114,10 @@ inline QeProblem fd_2d_problem(int N, double lambda) {
   for (int i = 0; i <= N; ++i)
     for (int j = 0; j <= N; ++j) {
       const Eigen::Index row = Eigen::Index(i) * (N + 1) + j;
-      second_derivative_row(i, N, h, row, [&](int k) { return Eigen::Index(k) * (N + 1) + j; }, l);
-      second_derivative_row(j, N, h, row, [&](int k) { return Eigen::Index(i) * (N + 1) + k; }, l);
+      second_derivative_row(
+          i, N, h, row, [&](int k) { return Eigen::Index(k) * (N + 1) + j; }, l);
+      second_derivative_row(
+          j, N, h, row, [&](int k) { return Eigen::Index(i) * (N + 1) + k; }, l);
     }
   Eigen::Index row = 0;
   std::vector<double> c;
@@ -121,8 +125,8 @@ inline QeProblem fd_2d_problem(int N, double lambda) {
     for (int t = 0; t <= N; ++t) {
       const auto along_u = [&](int k) { return Eigen::Index(k) * (N + 1) + t; };
       const auto along_v = [&](int k) { return Eigen::Index(t) * (N + 1) + k; };
-      for (const auto& node : {std::function<Eigen::Index(int)>(along_u),
-                               std::function<Eigen::Index(int)>(along_v)}) {
+      for (const auto& node :
+           {std::function<Eigen::Index(int)>(along_u), std::function<Eigen::Index(int)>(along_v)}) {
         outward_first_derivative_row(end, N, h, row++, node, b);
         second_derivative_row(end, N, h, row++, node, b);
         c.push_back(0.0);

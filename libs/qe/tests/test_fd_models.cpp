@@ -51,7 +51,8 @@ TEST_CASE("1D model: the discrete QE converges to -cos(ku)/(k^2 cos k)", "[qe][f
     const QeResult kkt = solve(p, Solver::KktUmfpack);
     const QeResult al = solve(p, Solver::AugmentedCholmod);
     const double error = shape_error(al.f, exact);
-    const double amplitude_error = (al.f - exact).cwiseAbs().maxCoeff() / exact.cwiseAbs().maxCoeff();
+    const double amplitude_error =
+        (al.f - exact).cwiseAbs().maxCoeff() / exact.cwiseAbs().maxCoeff();
     INFO("n " << n << " N " << N << " shape error " << error << " amplitude error "
               << amplitude_error << " AL iterations " << al.iterations);
     CHECK(error < 0.05);
@@ -77,9 +78,9 @@ TEST_CASE("2D model: the QE on a square is a (cos ku + cos kv)", "[qe][fd]") {
     const QeResult kkt = solve(p, Solver::KktUmfpack);
     const QeResult al = solve(p, Solver::AugmentedCholmod);
     const double error = shape_error(al.f, exact);
-    INFO("N " << N << " shape error " << error << " AL iterations " << al.iterations
-              << " energy " << al.energy);
-    CHECK(error < 0.1);
+    INFO("N " << N << " shape error " << error << " AL iterations " << al.iterations << " energy "
+              << al.energy);
+    CHECK(error < (N == 32 ? 0.2 : 0.03));  // 8 and 16 points per wavelength
     CHECK(error < 0.5 * previous_error);
     CHECK(relative_difference(kkt.f, al.f) < 1e-8);
     CHECK(al.constraint_residual_max <= 1e-12);

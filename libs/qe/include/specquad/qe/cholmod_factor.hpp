@@ -32,7 +32,8 @@ using CscMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, std::int64_t>;
 
 /// One CHOLMOD factorisation P A P^T = L L^T (or L D L^T) of an n x n symmetric matrix A.
 /// Only the upper triangle of the matrix passed in is read (the full matrix may be passed).
-/// Not copyable; movable.
+/// Not copyable; movable (a moved-from factor may only be destroyed or assigned to). solve()
+/// reuses workspace inside the object: do not call it from two threads at once.
 class CholmodFactor {
  public:
   enum class Method {
@@ -56,10 +57,11 @@ class CholmodFactor {
   /// Throws InvalidInput if A is not square, SolverError if CHOLMOD fails (out of memory).
   void analyze(const CscMatrix& A);
 
-  /// Numeric factorisation of A, whose pattern must be the analysed one (analyze() is called
-  /// first if nothing was analysed yet). `label` names A in error messages ("K = H + rho B^T B").
-  /// Throws SolverError if A is not positive definite (LLT) or has a zero pivot (LDLT), naming the
-  /// column of the failing pivot.
+  /// Numeric factorisation of A, whose pattern must be the analysed one or a subset of it
+  /// (analyze() is called first if nothing was analysed yet; entries outside the analysed
+  /// pattern give a wrong factor, so call analyze() again when the pattern changes). `label` names
+  /// A in error messages ("K = H + rho B^T B"). Throws SolverError if A is not positive definite
+  /// (LLT) or has a zero pivot (LDLT), naming the column of the failing pivot.
   void factorize(const CscMatrix& A, const std::string& label);
 
   /// Symbolic analysis of G^T G for a row-major G (#rows x n, compressed); only its pattern is

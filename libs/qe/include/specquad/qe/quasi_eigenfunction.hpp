@@ -1,9 +1,16 @@
 #pragma once
 // The quasi-eigenfunction (paper eqs. 12-14): minimise ||(L_r - lambda I) f||^2 subject to B f = C.
-// Two exact solvers: the paper's KKT system with UMFPACK (the reference) and an augmented-Lagrangian
-// / Schur-complement CG on one CHOLMOD factorisation of H + rho B^T B (the default, faster).
-// Without constraints (closed surfaces with no features) the eigen mode gives the generalised
-// Laplace eigenfunction whose eigenvalue is nearest lambda (Dong et al. 2006).
+// Two exact solvers: the paper's KKT system with UMFPACK (the reference) and an
+// augmented-Lagrangian / Schur-complement CG on one CHOLMOD factorisation of H + rho B^T B (the
+// default, faster). Without constraints (closed surfaces with no features) the eigen mode gives the
+// generalised Laplace eigenfunction whose eigenvalue is nearest lambda (Dong et al. 2006).
+//
+// Both constrained solvers work on the Jacobi-scaled problem (unknowns diag(H)^1/2 f, constraint
+// rows of unit norm), which has the same minimiser. al-cholmod: rho = 1e5 relative to the scaled
+// H's unit diagonal (1e2 if K is then not numerically positive definite); CG on the multipliers
+// preconditioned by rho I + (B B^T)^-1, with the nearly dependent constraint directions (the
+// eigenvectors of B B^T below 1e-5, at most 64) deflated; iterative refinement of the whole KKT
+// system. See src/augmented_cholmod.cpp for the derivation and the measurements behind them.
 
 #include <cstdint>
 #include <string>
@@ -29,8 +36,10 @@ Mode parse_mode(const std::string& name);
 struct QeOptions {
   Solver solver = Solver::AugmentedCholmod;  ///< --solver
   Mode mode = Mode::Auto;                    ///< --mode: auto = eigen iff B has no rows
-  double tolerance = 1e-12;  ///< --tolerance: stop when max|Bf - C| <= tolerance * max|C|
-  int max_iterations = 200;  ///< --max-iterations of the augmented-Lagrangian solver
+  /// --tolerance: al-cholmod stops when max|Bf - C| <= tolerance * max|C|, or when max|Bf - C| is
+  /// at the rounding error of computing B f (32 eps max_i sum_j |B_ij f_j|), if that is larger.
+  double tolerance = 1e-12;
+  int max_iterations = 200;  ///< --max-iterations: CG iterations of al-cholmod, in all rounds
 };
 
 /// The problem. L is #V x #V (L_r, not symmetric), B is #B x #V, C has #B entries.
@@ -47,21 +56,26 @@ struct QeProblem {
 
 /// What the solve produced, with the manifest's metric names.
 struct QeResult {
-  Eigen::VectorXd f;                  ///< #V
-  Mode mode = Mode::Constrained;      ///< the mode actually used
+  Eigen::VectorXd f;              ///< #V
+  Mode mode = Mode::Constrained;  ///< the mode actually used
   Solver solver = Solver::AugmentedCholmod;
-  double energy = 0.0;                ///< ||(L - lambda I) f||^2
-  double constraint_residual_max = 0; ///< max |B f - C| (0 in eigen mode)
-  double factor_seconds = 0.0;        ///< numeric (and symbolic) factorisation
-  double solve_seconds = 0.0;         ///< everything after the factorisation
-  std::int64_t factor_nnz = 0;        ///< nonzeros of the factor (L of LL^T, or L+U)
-  int iterations = 0;                 ///< outer iterations (AL solver), 1 for direct
-  double eigenvalue = 0.0;            ///< eigen mode: the eigenvalue mu used (W f = mu M f)
-  std::string blas;                   ///< BLAS library CHOLMOD runs on (for benchmarks)
-  double assemble_seconds = 0.0;      ///< forming H and K (or the KKT matrix), before factorising
-  double penalty = 0.0;               ///< al-cholmod: rho of K = H + rho B^T B (B rows unit norm)
-  double rcond = 0.0;                 ///< the factorisation's reciprocal condition estimate
-  std::string ordering;               ///< CHOLMOD's fill-reducing ordering ("amd", "metis", ...)
+  double energy = 0.0;                 ///< ||(L - lambda I) f||^2
+  double constraint_residual_max = 0;  ///< max |B f - C| (0 in eigen mode)
+  double factor_seconds = 0.0;         ///< symbolic and numeric factorisation(s)
+  double solve_seconds = 0.0;          ///< everything after the factorisation
+  std::int64_t factor_nnz = 0;         ///< nonzeros of the factor (L of LL^T, or L+U)
+  int iterations = 0;                  ///< CG iterations (al-cholmod), Lanczos restarts (eigen
+                                       ///< mode), 1 for kkt-umfpack
+  double eigenvalue = 0.0;             ///< eigen mode: the eigenvalue mu used (W f = mu M f)
+  std::string blas;                    ///< BLAS library CHOLMOD runs on (for benchmarks)
+  double assemble_seconds = 0.0;       ///< scaling the problem (and, kkt-umfpack, forming H and
+                                       ///< the KKT matrix); al-cholmod's K counts as factorising
+  double penalty = 0.0;                ///< al-cholmod: rho of K = H + rho B^T B, scaled problem
+  double rcond = 0.0;                  ///< the factorisation's reciprocal condition estimate
+                                       ///< (CHOLMOD's or UMFPACK's; of the scaled matrix)
+  std::string ordering;                ///< CHOLMOD's fill-reducing ordering ("amd", "metis", ...)
+  int n_deflated = 0;                  ///< al-cholmod: nearly dependent constraint directions
+                                       ///< handled exactly (deflated) in the CG
 };
 
 /// Solves the QE problem. Throws SolverError naming the number that went wrong (a singular KKT,

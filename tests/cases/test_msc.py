@@ -1,0 +1,66 @@
+"""extract-msc on the pipeline's QE (MSC issue, 'What must be shown')."""
+import math
+
+from harness import expect, expect_equal, metrics, run
+import harness
+
+
+def chain(model, *prep_args, persistence=None):
+    out = harness.OUT / model
+    states = [out / s for s in ("prep", "ops", "qe", "msc")]
+    run("prep-features", "--mesh", harness.example(model), "--out", states[0], *prep_args)
+    run("build-operators", "--in", states[0], "--out", states[1])
+    run("solve-qe", "--in", states[1], "--out", states[2])
+    run("extract-msc", "--in", states[2], "--out", states[3],
+        *(["--persistence", persistence] if persistence is not None else []))
+    return metrics(states[3])
+
+
+def check_square(n):
+    k = n * math.pi
+    m = chain("square", "--lambda", -k * k)
+    expect_equal(m["n_minima"], (n + 1) ** 2, f"n={n} minima")
+    expect_equal(m["n_saddles"], 2 * n * (n + 1), f"n={n} saddles")
+    expect_equal(m["n_maxima"], n * n, f"n={n} maxima")
+    expect_equal(m["n_cells"], 4 * n * n, f"n={n} cells")
+    expect_equal(m["n_quad_cells"], 4 * n * n, f"n={n} quad cells")
+    expect_equal(m["n_irregular_interior_nodes"], 0, f"n={n} irregular interior nodes")
+    expect(m["euler_ok"], f"n={n} Euler check")
+    expect_equal(m["feature_coverage"], 1.0, f"n={n} feature coverage")
+
+
+def case_square_n4_layout():
+    check_square(4)
+
+
+def case_square_n6_layout():
+    check_square(6)
+
+
+def check_model(model):
+    prep_args = []
+    mk = (harness.SOURCE / "examples" / model / "model.mk").read_text()
+    for line in mk.splitlines():
+        if line.startswith("LAMBDA ?="):
+            prep_args += ["--lambda", line.split("=", 1)[1].strip()]
+        if line.startswith("QUADS ?="):
+            prep_args += ["--target-quads", line.split("=", 1)[1].strip()]
+    m = chain(model, *prep_args)
+    print(f"{model}: {m['n_cells']} cells, {m['n_quad_cells']} quads, by kind {m['cells_by_kind']}, "
+          f"irregular interior nodes {m['n_irregular_interior_nodes']}, warnings {len(m['warnings'])}")
+    expect(m["euler_ok"], f"{model}: Euler check")
+    expect_equal(m["feature_coverage"], 1.0, f"{model}: feature coverage")
+    expect_equal(m["corners_as_nodes"], 1.0, f"{model}: corners as nodes")
+    expect_equal(m["n_cells"] - m["n_quad_cells"], 0, f"{model}: non-quad cells")
+
+
+def case_star_layout():
+    check_model("star")
+
+
+def case_fandisk_layout():
+    check_model("fandisk")
+
+
+def case_block_layout():
+    check_model("block")
