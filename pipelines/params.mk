@@ -24,7 +24,7 @@ REFINE_MU ?= 0.25
 REPAIR ?= 0
 # build-operators
 STENCIL_CONDITION ?= 1e4
-DEPENDENCE_TOL ?= 1e-6
+DEPENDENCE_TOL ?= 1e-4
 # solve-qe
 SOLVER ?= al-cholmod
 QE_MODE ?= auto

@@ -27,6 +27,15 @@ void add_options(CLI::App& app, Paths& p, operators::OperatorOptions& o) {
                  "Largest neighbourhood (in rings) a stencil may grow to")
       ->capture_default_str()
       ->check(CLI::Range(2, 8));
+  app.add_option("--curve-fit-degree", o.stencil.curve_fit_degree,
+                 "Degree of the polynomial fitted at curve vertices for the constraint rows "
+                 "(2 = the paper's quadratic; 4 cuts the one-sided truncation error)")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 4));
+  app.add_option("--curve-fit-points", o.stencil.curve_fit_points,
+                 "Grow a curve vertex's neighbourhood until it has this many points (degree > 2)")
+      ->capture_default_str()
+      ->check(CLI::Range(6, 200));
   app.add_option("--dependence-tolerance", o.constraints.dependence_tolerance,
                  "Drop a constraint row whose unit-normalised distance to the span of the rows "
                  "kept before it is below this")

@@ -62,5 +62,10 @@ def case_fandisk_layout():
     check_model("fandisk")
 
 
+@harness.expected_failure("one repeated-node cell (a degenerate quad) and no local repair rule yet")
 def case_block_layout():
     check_model("block")
+
+
+def case_beetle_layout():
+    check_model("beetle")

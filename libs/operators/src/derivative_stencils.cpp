@@ -24,16 +24,21 @@ struct VertexStencil {
 VertexStencil fit_vertex(const ChartMesh& mesh, int v, const VertexRole& role,
                          const StencilOptions& o) {
   const int ring_points = static_cast<int>((*mesh.fans)[v].ring.size());
+  const int degree = role.on_curve ? o.curve_fit_degree : 2;
+  const int min_points = degree > 2 ? o.curve_fit_points : 0;
+  const int max_rings = degree > 2 ? o.max_rings + 2 : o.max_rings;
   int rings = (role.on_curve || ring_points < 5) ? 2 : 1;
   VertexStencil out;
   out.enlarged = !role.on_curve && rings > 1;
   out.chart = local_chart(mesh, v, rings, role.scaling);
-  QuadraticFit fit = fit_quadratic(out.chart);
-  while (!(fit.condition <= o.max_condition) && rings < o.max_rings) {
+  while (static_cast<int>(out.chart.vertices.size()) < min_points && rings < max_rings)
+    out.chart = local_chart(mesh, v, ++rings, role.scaling);
+  QuadraticFit fit = fit_polynomial(out.chart, degree);
+  while (!(fit.condition <= o.max_condition) && rings < max_rings) {
     ++rings;
     out.enlarged = true;
     out.chart = local_chart(mesh, v, rings, role.scaling);
-    fit = fit_quadratic(out.chart);
+    fit = fit_polynomial(out.chart, degree);
   }
   if (!std::isfinite(fit.condition))
     throw SolverError("derivative stencil at vertex " + std::to_string(v) + ": " +

@@ -5,44 +5,60 @@
 #include "specquad/operators/derivative_stencils.hpp"
 
 namespace specquad::operators {
+namespace {
 
-QuadraticFit fit_quadratic(const LocalChart& chart) {
+/// Exponent pairs (i, j) of the monomials u^i v^j of total degree <= d; the first six are
+/// u^2, uv, v^2, u, v, 1 in the order of QuadraticTerm.
+std::vector<std::pair<int, int>> monomials(int degree) {
+  std::vector<std::pair<int, int>> m = {{2, 0}, {1, 1}, {0, 2}, {1, 0}, {0, 1}, {0, 0}};
+  for (int t = 3; t <= degree; ++t)
+    for (int i = t; i >= 0; --i) m.emplace_back(i, t - i);
+  return m;
+}
+
+}  // namespace
+
+QuadraticFit fit_quadratic(const LocalChart& chart) { return fit_polynomial(chart, 2); }
+
+QuadraticFit fit_polynomial(const LocalChart& chart, int degree) {
+  const auto terms = monomials(degree);
+  const auto p = static_cast<Eigen::Index>(terms.size());
   const Eigen::Index n = static_cast<Eigen::Index>(chart.uv.size());
   QuadraticFit fit;
   fit.condition = std::numeric_limits<double>::infinity();
   fit.coefficients.setZero(6, n);
-  if (n < 6) return fit;
+  if (n < p) return fit;
   double radius = 0.0;
-  for (const auto& p : chart.uv) radius = std::max(radius, p.norm());
+  for (const auto& q : chart.uv) radius = std::max(radius, q.norm());
   if (!(radius > 0)) return fit;
-  Eigen::Matrix<double, Eigen::Dynamic, 6> A(n, 6);
+  Eigen::MatrixXd A(n, p);
   for (Eigen::Index j = 0; j < n; ++j) {
     const double u = chart.uv[j].x() / radius, v = chart.uv[j].y() / radius;
-    A.row(j) << 0.5 * u * u, u * v, 0.5 * v * v, u, v, 1.0;
+    for (Eigen::Index k = 0; k < p; ++k)
+      A(j, k) = std::pow(u, terms[k].first) * std::pow(v, terms[k].second);
   }
-  const Eigen::HouseholderQR<Eigen::Matrix<double, Eigen::Dynamic, 6>> qr(A);
-  const Eigen::Matrix<double, 6, 6> R =
-      qr.matrixQR().topRows<6>().triangularView<Eigen::Upper>();
-  const double rmin = R.diagonal().cwiseAbs().minCoeff();
-  if (!(rmin > 1e-14 * R.diagonal().cwiseAbs().maxCoeff())) return fit;
-  // Pseudo-inverse R^-1 Q^T (6 x n), then undo the coordinate scaling.
-  const Eigen::Matrix<double, Eigen::Dynamic, 6> Q =
-      qr.householderQ() * Eigen::Matrix<double, Eigen::Dynamic, 6>::Identity(n, 6);
-  Eigen::Matrix<double, 6, Eigen::Dynamic> pinv =
-      R.triangularView<Eigen::Upper>().solve(Q.transpose());
-  // Frobenius condition number ||A||_F ||A^+||_F: within a factor 6 of the 2-norm one, and cheap.
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(A);
+  const Eigen::MatrixXd R = qr.matrixQR().topRows(p).triangularView<Eigen::Upper>();
+  const double rmax = R.diagonal().cwiseAbs().maxCoeff();
+  if (!(R.diagonal().cwiseAbs().minCoeff() > 1e-14 * rmax)) return fit;
+  // Pseudo-inverse R^-1 Q^T (p x n); only the rows of the six quadratic terms are kept.
+  const Eigen::MatrixXd Q = qr.householderQ() * Eigen::MatrixXd::Identity(n, p);
+  const Eigen::MatrixXd pinv = R.triangularView<Eigen::Upper>().solve(Q.transpose());
+  // Frobenius condition number ||A||_F ||A^+||_F: within a factor p of the 2-norm one, and cheap.
   fit.condition = A.norm() * pinv.norm();
   if (!std::isfinite(fit.condition)) {
     fit.condition = std::numeric_limits<double>::infinity();
     return fit;
   }
+  // f~ = (a_uu u^2 + 2 a_uv uv + a_vv v^2)/2 + ...: a_uu is twice the u^2 coefficient; undo the
+  // coordinate scaling.
   const double h2 = radius * radius;
-  pinv.row(kUU) /= h2;
-  pinv.row(kUV) /= h2;
-  pinv.row(kVV) /= h2;
-  pinv.row(kU) /= radius;
-  pinv.row(kV) /= radius;
-  fit.coefficients = pinv;
+  fit.coefficients.row(kUU) = 2.0 * pinv.row(0) / h2;
+  fit.coefficients.row(kUV) = pinv.row(1) / h2;
+  fit.coefficients.row(kVV) = 2.0 * pinv.row(2) / h2;
+  fit.coefficients.row(kU) = pinv.row(3) / radius;
+  fit.coefficients.row(kV) = pinv.row(4) / radius;
+  fit.coefficients.row(kC) = pinv.row(5);
   return fit;
 }
 

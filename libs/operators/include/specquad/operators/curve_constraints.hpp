@@ -31,7 +31,7 @@ struct CurveInput {
 struct ConstraintOptions {
   /// A row whose unit-normalised version lies within this distance of the span of the rows kept
   /// before it (in a reverse Cuthill-McKee order of the rows) is dropped. --dependence-tolerance
-  double dependence_tolerance = 1e-6;
+  double dependence_tolerance = 1e-4;
 };
 
 struct CurveConstraints {

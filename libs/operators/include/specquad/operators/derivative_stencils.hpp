@@ -28,11 +28,21 @@ enum QuadraticTerm { kUU = 0, kUV = 1, kVV = 2, kU = 3, kV = 4, kC = 5 };
 /// radius before the fit so the condition number does not depend on the mesh's units.
 QuadraticFit fit_quadratic(const LocalChart& chart);
 
+/// The same from a least-squares polynomial of total degree `degree` (>= 2): its first and second
+/// derivatives at the centre, in the same rows. Still exact for quadratics; a quartic removes the
+/// one-sided truncation error of the quadratic at boundary vertices.
+QuadraticFit fit_polynomial(const LocalChart& chart, int degree);
+
 /// Options of the stencil computation (build-operators flags).
 struct StencilOptions {
   /// A fit whose scaled design matrix has a larger condition number is redone on one more ring.
   double max_condition = 1e4;  ///< --max-stencil-condition
   int max_rings = 4;           ///< never grow a neighbourhood beyond this many rings
+  /// Degree of the fit at curve vertices (2 is the paper's quadratic; 4, the default, is exact
+  /// for quartics and cuts the constraint rows' truncation error about tenfold). --curve-fit-degree
+  int curve_fit_degree = 4;
+  /// A curve vertex's neighbourhood grows until it has this many points (for degree > 2).
+  int curve_fit_points = 40;
 };
 
 /// Stencils of every vertex, in that vertex's chart frame (rows = vertices).
