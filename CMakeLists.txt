@@ -53,6 +53,7 @@ endfunction()
 
 add_subdirectory(libs)
 add_subdirectory(apps)
+add_subdirectory(bench)
 if(SPECQUAD_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

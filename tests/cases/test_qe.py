@@ -115,3 +115,53 @@ def case_sphere_eigen_mode_finds_laplace_eigenvalue():
     expected = -12.0 / metrics(prep)["normalise_scale"] ** 2
     expect(abs(m["eigenvalue"] - expected) < 0.01 * abs(expected),
            f"eigenvalue {m['eigenvalue']} is not within 1% of {expected}")
+
+
+def refined_chain(lam, mu, tag):
+    out = harness.OUT / f"{tag}"
+    prep, ops, qe, msc = (out / s for s in ("prep", "ops", "qe", "msc"))
+    run("prep-features", "--mesh", harness.example("square"), "--out", prep, "--lambda", lam,
+        "--refine-mu", mu)
+    run("build-operators", "--in", prep, "--out", ops)
+    run("solve-qe", "--in", ops, "--out", qe)
+    run("extract-msc", "--in", qe, "--out", msc)
+    m = metrics(msc)
+    return array(qe, "f"), m["n_minima"] + m["n_saddles"] + m["n_maxima"], metrics(prep)["n_vertices"]
+
+
+def check_refinement(lam, check_shape):
+    """Off-eigenvalue lambda: the amplitude depends on the mesh, the normalised shape does not.
+    Refinement keeps the input's vertices first, so f is compared on them directly."""
+    f0, n0, v0 = refined_chain(lam, 0.25, "coarse")
+    # mu pi / sqrt(-lambda) = 0.0125 < the mesh's 0.017 edges: about every edge is split once.
+    f1, n1, v1 = refined_chain(lam, 0.08 * math.sqrt(-lam / 400.0), "fine")
+    expect(v1 > 2 * v0, f"refinement did not refine: {v0} -> {v1} vertices")
+    n_a = math.sqrt(sum(x * x for x in f0))
+    n_b = math.sqrt(sum(x * x for x in f1[:len(f0)]))
+    s = 1.0 if sum(x * y for x, y in zip(f0, f1)) >= 0 else -1.0
+    change = math.sqrt(sum((x / n_a - s * y / n_b) ** 2 for x, y in zip(f0, f1[:len(f0)])))
+    print(f"lambda {lam}: {v0} -> {v1} vertices, normalised shape change {change:.4f}, "
+          f"critical points {n0} -> {n1}, amplitude ratio {n_b / n_a:.3f}")
+    expect_equal(n1, n0, f"lambda {lam}: number of critical points under refinement")
+    if check_shape:
+        expect(change < 0.05, f"lambda {lam}: normalised shape changed by {change:.3f}")
+
+
+@harness.expected_failure("the paper's Fig. 7 case: without vibration enhancement the QE at -200 "
+                          "has weak critical points, 115 -> 105 under refinement")
+def case_square_off_eigenvalue_critical_points_stable_m200():
+    check_refinement(-200.0, False)
+
+
+def case_square_off_eigenvalue_critical_points_stable_m400():
+    check_refinement(-400.0, False)
+
+
+def case_square_off_eigenvalue_critical_points_stable_m1000():
+    check_refinement(-1000.0, False)
+
+
+@harness.expected_failure("normalised shape changes by 16% from 16k to 95k vertices (the boundary "
+                          "layer's share of f changes with the mesh); convergence not shown yet")
+def case_square_off_eigenvalue_shape_converges_m400():
+    check_refinement(-400.0, True)
