@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
 
   double best_analysis = 1e30, best_numeric = 1e30;
   for (int r = 0; r < repeats; ++r) {
-    qe::CholmodFactor chol(qe::CholmodFactor::Method::SupernodalLLT, qe::CholmodFactor::Ordering::Amd);
+    qe::CholmodFactor chol(qe::CholmodFactor::Method::SupernodalLLT,
+                           qe::CholmodFactor::Ordering::Amd);
     auto t0 = Clock::now();
     chol.analyze(H);
     best_analysis = std::min(best_analysis, seconds_since(t0));
@@ -58,11 +59,13 @@ int main(int argc, char** argv) {
       if (t < best[s]) best[s] = t, results[s] = std::move(res);
     }
   const double agreement = (results[0].f - results[1].f).norm() / results[1].f.norm();
-  std::printf("| %lld | %lld | %.3f / %.3f | %.3f (%.3f / %.3f, %d it) | %.3f (%.3f / %.3f) | %.1e | %.2f |\n",
-              static_cast<long long>(p.L.rows()), static_cast<long long>(p.B.rows()), best_analysis,
-              best_numeric, best[0], results[0].factor_seconds, results[0].solve_seconds,
-              results[0].iterations, best[1], results[1].factor_seconds, results[1].solve_seconds,
-              agreement, best[0] / (best_analysis + best_numeric));
+  std::printf(
+      "| %lld | %lld | %.3f / %.3f | %.3f (%.3f / %.3f, %d it) | %.3f (%.3f / %.3f) | %.1e | %.2f "
+      "|\n",
+      static_cast<long long>(p.L.rows()), static_cast<long long>(p.B.rows()), best_analysis,
+      best_numeric, best[0], results[0].factor_seconds, results[0].solve_seconds,
+      results[0].iterations, best[1], results[1].factor_seconds, results[1].solve_seconds,
+      agreement, best[0] / (best_analysis + best_numeric));
   std::fprintf(stderr, "BLAS: %s\n", results[0].blas.c_str());
   return 0;
 }

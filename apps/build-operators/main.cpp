@@ -62,21 +62,21 @@ void run(const Paths& p, const operators::OperatorOptions& o, const std::string&
   operators::write_ops_state(ops, in, lambda, state);
   state.timer().stop();
   const auto& m = state.metrics();
-  log_info("build-operators: " + std::to_string(m["n_constraints"].get<long>()) +
-           " constraints (" + std::to_string(m["n_dropped_constraints"].get<long>()) +
-           " dependent dropped), " + std::to_string(m["n_enlarged_stencils"].get<long>()) +
-           " stencils enlarged");
+  log_info("build-operators: " + std::to_string(m["n_constraints"].get<long>()) + " constraints (" +
+           std::to_string(m["n_dropped_constraints"].get<long>()) + " dependent dropped), " +
+           std::to_string(m["n_enlarged_stencils"].get<long>()) + " stencils enlarged");
   state.commit();
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"build-operators: the density-modulated cotangent Laplacian L_r (paper eq. 8) and "
-               "its lumped mass, local frames and charts, derivative stencils D_u D_v D_uu D_uv "
-               "D_vv from local quadratic fits (eq. 9), and the curve constraints B f = C "
-               "(eqs. 10-11) from a prep state. Writes an ops state.",
-               "build-operators"};
+  CLI::App app{
+      "build-operators: the density-modulated cotangent Laplacian L_r (paper eq. 8) and "
+      "its lumped mass, local frames and charts, derivative stencils D_u D_v D_uu D_uv "
+      "D_vv from local quadratic fits (eq. 9), and the curve constraints B f = C "
+      "(eqs. 10-11) from a prep state. Writes an ops state.",
+      "build-operators"};
   Paths paths;
   operators::OperatorOptions options;
   add_options(app, paths, options);

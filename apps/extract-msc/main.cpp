@@ -54,16 +54,16 @@ void run(const Paths& p, const msc::MscOptions& o, const std::string& command) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"extract-msc: the Morse-Smale complex of a quasi-eigenfunction (stratified "
-               "discrete gradient: every boundary and feature curve is a chain of arcs, every "
-               "corner a minimum), simplified by persistence, with its cells as the coarse quad "
-               "layout. Reads a solve-qe or enhance-vibration state; writes an msc state.",
-               "extract-msc"};
+  CLI::App app{
+      "extract-msc: the Morse-Smale complex of a quasi-eigenfunction (stratified "
+      "discrete gradient: every boundary and feature curve is a chain of arcs, every "
+      "corner a minimum), simplified by persistence, with its cells as the coarse quad "
+      "layout. Reads a solve-qe or enhance-vibration state; writes an msc state.",
+      "extract-msc"};
   Paths paths;
   msc::MscOptions options;
   app.add_option("--in", paths.in, "Input state (solve-qe or enhance-vibration)")->required();
-  app.add_option("--out", paths.out, "Output msc state directory (written atomically)")
-      ->required();
+  app.add_option("--out", paths.out, "Output msc state directory (written atomically)")->required();
   app.add_option("--persistence", options.persistence,
                  "Cancel min-saddle and saddle-max pairs whose persistence is below this "
                  "fraction of the range of f (corners are never cancelled)")

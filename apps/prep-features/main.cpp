@@ -37,12 +37,14 @@ void add_options(CLI::App& app, Paths& p, prep::PrepOptions& o) {
                  "featuredist:ALPHA[,SIGMA] (r = 1 + ALPHA exp(-d/SIGMA), SIGMA default 0.1) | "
                  "sizing:PATH (target edge length h per vertex, r = 1/h^2)")
       ->capture_default_str();
-  app.add_option("--lambda", o.lambda, "Wave number lambda (negative); quad edge ~ pi/sqrt(-lambda r)");
+  app.add_option("--lambda", o.lambda,
+                 "Wave number lambda (negative); quad edge ~ pi/sqrt(-lambda r)");
   app.add_option("--target-quads", o.target_quads,
                  "Target quad count N instead of --lambda: lambda = -N pi^2 / integral(r dA). "
                  "Default when neither is given: input faces / 25, clamped to [50, 50000]");
-  app.add_option("--refine", o.refine,
-                 "auto: split edges longer than mu*pi/sqrt(-lambda r) (longest-edge bisection); none")
+  app.add_option(
+         "--refine", o.refine,
+         "auto: split edges longer than mu*pi/sqrt(-lambda r) (longest-edge bisection); none")
       ->capture_default_str();
   app.add_option("--refine-mu", o.refine_mu, "mu of the refinement threshold")
       ->capture_default_str();
@@ -90,10 +92,11 @@ void run(const Paths& p, const prep::PrepOptions& o, const std::string& command)
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"prep-features: validate and normalise a surface mesh, find its boundary and "
-               "feature curves and corners, evaluate the density r, choose lambda, and refine the "
-               "mesh where it is too coarse for the target quad size. Writes a prep state.",
-               "prep-features"};
+  CLI::App app{
+      "prep-features: validate and normalise a surface mesh, find its boundary and "
+      "feature curves and corners, evaluate the density r, choose lambda, and refine the "
+      "mesh where it is too coarse for the target quad size. Writes a prep state.",
+      "prep-features"};
   Paths paths;
   prep::PrepOptions options;
   add_options(app, paths, options);

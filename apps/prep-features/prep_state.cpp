@@ -10,7 +10,9 @@ namespace {
 
 using store::Json;
 
-Json optional_number(const std::optional<double>& x) { return x ? Json(*x) : Json(nullptr); }
+Json optional_number(const std::optional<double>& x) {
+  return x ? Json(*x) : Json(nullptr);
+}
 
 template <class Enum>
 std::vector<std::uint8_t> as_bytes(const std::vector<Enum>& v) {

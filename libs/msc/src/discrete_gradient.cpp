@@ -86,7 +86,8 @@ class LowerStar {
     const bool on_curve = c_.curve_vertex[v_];
     int best = -1;
     for (int e : edges_)
-      if ((!on_curve || c_.curve_edge[e]) && (best < 0 || edge_cell(e).first < edge_cell(best).first))
+      if ((!on_curve || c_.curve_edge[e]) &&
+          (best < 0 || edge_cell(e).first < edge_cell(best).first))
         best = e;
     if (c_.corner[v_]) best = -1;
     if (best >= 0) {
@@ -126,7 +127,8 @@ class LowerStar {
         zero.pop();
         if (c.is_face ? face_done_[c.id] : done_[c.id]) continue;
         // Critical: nothing to pair it with.
-        if (c.is_face) face_done_[c.id] = 1;
+        if (c.is_face)
+          face_done_[c.id] = 1;
         else {
           done_[c.id] = 1;
           push_cofaces(c.id, one);
@@ -162,9 +164,8 @@ class LowerStar {
 std::vector<int> vertex_ranks(const Eigen::VectorXd& f) {
   std::vector<int> order(static_cast<std::size_t>(f.size()));
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return f(a) != f(b) ? f(a) < f(b) : a < b;
-  });
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return f(a) != f(b) ? f(a) < f(b) : a < b; });
   std::vector<int> rank(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) rank[order[k]] = static_cast<int>(k);
   return rank;

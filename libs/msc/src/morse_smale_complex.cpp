@@ -89,9 +89,10 @@ void warn_about_corners(const MeshComplex& c, MorseSmaleComplex& msc) {
     for (int k = 0; k < 2; ++k) {
       const int v = c.topo.E(n.cell, k);
       if (c.corner[v])
-        msc.warnings.push_back("curve " + std::to_string(c.edge_curve[n.cell]) + ": f decreases from corner vertex " +
-                          std::to_string(v) + " along the curve (saddle on edge " +
-                          std::to_string(n.cell) + "); the corner is not a minimum of f there");
+        msc.warnings.push_back("curve " + std::to_string(c.edge_curve[n.cell]) +
+                               ": f decreases from corner vertex " + std::to_string(v) +
+                               " along the curve (saddle on edge " + std::to_string(n.cell) +
+                               "); the corner is not a minimum of f there");
     }
   }
 }
@@ -100,11 +101,16 @@ void warn_about_corners(const MeshComplex& c, MorseSmaleComplex& msc) {
 
 std::string cell_kind_name(CellKind k) {
   switch (k) {
-    case CellKind::Quad: return "quad";
-    case CellKind::RepeatedNode: return "repeated_node";
-    case CellKind::Bigon: return "bigon";
-    case CellKind::Polygon: return "polygon";
-    case CellKind::NoSaddle: return "no_saddle";
+    case CellKind::Quad:
+      return "quad";
+    case CellKind::RepeatedNode:
+      return "repeated_node";
+    case CellKind::Bigon:
+      return "bigon";
+    case CellKind::Polygon:
+      return "polygon";
+    case CellKind::NoSaddle:
+      return "no_saddle";
   }
   return "unknown";
 }

@@ -9,8 +9,8 @@
 
 #include <array>
 #include <map>
-#include <tuple>
 #include <numeric>
+#include <tuple>
 
 namespace specquad::msc::detail {
 namespace {
@@ -31,7 +31,9 @@ struct UnionFind {
 };
 
 /// Small triangle (t, slot k, end j): j = 0 at F(t,k), j = 1 at F(t,k+1).
-int small(int t, int k, int j) { return 6 * t + 2 * k + j; }
+int small(int t, int k, int j) {
+  return 6 * t + 2 * k + j;
+}
 
 int slot_of(const MeshComplex& c, int t, int e) {
   for (int k = 0; k < 3; ++k)
@@ -47,13 +49,15 @@ struct Cuts {
 };
 
 Cuts arc_cuts(const MeshComplex& c, const DiscreteGradient& g, const MorseSmaleComplex& msc) {
-  Cuts cuts{std::vector<char>(c.n_edges(), 0), std::vector<std::array<char, 2>>(c.n_edges(), {0, 0})};
+  Cuts cuts{std::vector<char>(c.n_edges(), 0),
+            std::vector<std::array<char, 2>>(c.n_edges(), {0, 0})};
   auto cut_dual = [&](int e, int t) { cuts.dual[e][c.topo.EF(e, 0) == t ? 0 : 1] = 1; };
   for (const Arc& arc : msc.arcs) {
     const int s = msc.nodes[arc.saddle].cell;
     if (arc.descending) {
       cuts.primal[s] = 1;
-      for (std::size_t i = 0; i + 1 < arc.cells.size(); ++i) cuts.primal[g.vertex_edge[arc.cells[i]]] = 1;
+      for (std::size_t i = 0; i + 1 < arc.cells.size(); ++i)
+        cuts.primal[g.vertex_edge[arc.cells[i]]] = 1;
     } else {
       cut_dual(s, arc.cells[0]);
       for (std::size_t i = 0; i + 1 < arc.cells.size(); ++i) {
@@ -109,7 +113,10 @@ void classify(MorseSmaleComplex& msc, const std::vector<std::vector<Turn>>& turn
     std::vector<char> used(ts.size(), 0);
     std::size_t k = 0;
     for (std::size_t i = 0; i < ts.size(); ++i)
-      if (msc.nodes[ts[i].from].type == NodeType::Minimum) { k = i; break; }
+      if (msc.nodes[ts[i].from].type == NodeType::Minimum) {
+        k = i;
+        break;
+      }
     bool closed = true;
     for (std::size_t n = 0; n < ts.size(); ++n) {
       used[k] = 1;
@@ -119,7 +126,10 @@ void classify(MorseSmaleComplex& msc, const std::vector<std::vector<Turn>>& turn
       cell.arcs.push_back(ts[k].arc_out);
       std::size_t next = ts.size();
       for (std::size_t j = 0; j < ts.size(); ++j)
-        if (!used[j] && ts[j].from == ts[k].to) { next = j; break; }
+        if (!used[j] && ts[j].from == ts[k].to) {
+          next = j;
+          break;
+        }
       if (next == ts.size()) {
         closed = (n + 1 == ts.size()) && ts[k].to == cell.corners.front();
         break;
@@ -133,9 +143,12 @@ void classify(MorseSmaleComplex& msc, const std::vector<std::vector<Turn>>& turn
     std::map<int, int> count;
     for (int node : cell.corners) ++count[node];
     const bool repeated = static_cast<int>(count.size()) < static_cast<int>(cell.corners.size());
-    if (!closed || cell.corners.size() > 4) cell.kind = CellKind::Polygon;
-    else if (cell.corners.size() < 4) cell.kind = CellKind::Bigon;
-    else cell.kind = repeated ? CellKind::RepeatedNode : CellKind::Quad;
+    if (!closed || cell.corners.size() > 4)
+      cell.kind = CellKind::Polygon;
+    else if (cell.corners.size() < 4)
+      cell.kind = CellKind::Bigon;
+    else
+      cell.kind = repeated ? CellKind::RepeatedNode : CellKind::Quad;
   }
 }
 

@@ -11,7 +11,8 @@ Eigen::Vector3d midpoint(const MeshComplex& c, const Eigen::MatrixXd& V, int e) 
 
 Eigen::Vector3d barycentre(const MeshComplex& c, const Eigen::MatrixXd& V, int f) {
   return (Eigen::Vector3d(V.row(c.F(f, 0))) + Eigen::Vector3d(V.row(c.F(f, 1))) +
-          Eigen::Vector3d(V.row(c.F(f, 2)))) / 3.0;
+          Eigen::Vector3d(V.row(c.F(f, 2)))) /
+         3.0;
 }
 
 /// The edge shared by faces a and b.
@@ -44,7 +45,9 @@ NodeGeometry node_geometry(const MeshComplex& c, const Eigen::MatrixXd& V,
       g.position.row(i) = midpoint(c, V, node.cell);
       g.face(i) = f;
       for (int k = 0; k < 3; ++k)
-        g.bary(i, k) = (c.F(f, k) == c.topo.E(node.cell, 0) || c.F(f, k) == c.topo.E(node.cell, 1)) ? 0.5 : 0.0;
+        g.bary(i, k) = (c.F(f, k) == c.topo.E(node.cell, 0) || c.F(f, k) == c.topo.E(node.cell, 1))
+                           ? 0.5
+                           : 0.0;
     } else {
       g.position.row(i) = barycentre(c, V, node.cell);
       g.face(i) = node.cell;
@@ -84,7 +87,7 @@ MscMetrics msc_metrics(const MeshComplex& c, const Eigen::MatrixXd& V,
   for (const Arc& a : msc.arcs) ++m.valence[a.saddle], ++m.valence[a.extremum];
   for (std::size_t i = 0; i < msc.nodes.size(); ++i) {
     const Node& n = msc.nodes[i];
-    const bool on_curve = n.type == NodeType::Minimum   ? c.curve_vertex[n.cell]
+    const bool on_curve = n.type == NodeType::Minimum  ? c.curve_vertex[n.cell]
                           : n.type == NodeType::Saddle ? c.curve_edge[n.cell]
                                                        : false;
     m.n_minima += n.type == NodeType::Minimum;
@@ -122,8 +125,9 @@ MscMetrics msc_metrics(const MeshComplex& c, const Eigen::MatrixXd& V,
   m.feature_coverage = total > 0 ? on_arcs / total : 1.0;
   int corners = 0, corner_nodes = 0;
   for (int v = 0; v < c.n_vertices(); ++v)
-    if (c.corner[v]) ++corners, corner_nodes += msc.vertex_minimum[v] >= 0 &&
-                                                msc.nodes[msc.vertex_minimum[v]].cell == v;
+    if (c.corner[v])
+      ++corners,
+          corner_nodes += msc.vertex_minimum[v] >= 0 && msc.nodes[msc.vertex_minimum[v]].cell == v;
   m.corners_as_nodes = corners ? static_cast<double>(corner_nodes) / corners : 1.0;
   return m;
 }

@@ -10,10 +10,10 @@ namespace {
 
 struct Candidate {
   double persistence;
-  int saddle;        // edge
-  bool descending;   // with a minimum (true) or a maximum
-  int start;         // the edge's vertex or coface where the path starts
-  int extremum;      // vertex or face
+  int saddle;       // edge
+  bool descending;  // with a minimum (true) or a maximum
+  int start;        // the edge's vertex or coface where the path starts
+  int extremum;     // vertex or face
   bool operator<(const Candidate& o) const {
     return std::tie(persistence, saddle, descending, start) <
            std::tie(o.persistence, o.saddle, o.descending, o.start);
@@ -77,8 +77,7 @@ bool still_cancellable(const MeshComplex& c, const DiscreteGradient& g, const Ca
   if (k.descending) {
     const int a = c.topo.E(k.saddle, 0), b = c.topo.E(k.saddle, 1);
     const int other = k.start == a ? b : a;
-    return descend(c, g, k.start).back() == k.extremum &&
-           descend(c, g, other).back() != k.extremum;
+    return descend(c, g, k.start).back() == k.extremum && descend(c, g, other).back() != k.extremum;
   }
   const int t1 = c.topo.EF(k.saddle, 0), t2 = c.topo.EF(k.saddle, 1);
   const int other = k.start == t1 ? t2 : t1;
@@ -109,8 +108,10 @@ int simplify_by_persistence(const MeshComplex& c, const Eigen::VectorXd& f, doub
       char& ext = k.descending ? min_used[k.extremum] : max_used[k.extremum];
       if (saddle_used[k.saddle] || ext) continue;
       if (!g.edge_critical(k.saddle) || !still_cancellable(c, g, k)) continue;
-      if (k.descending) reverse_descending(c, g, k.saddle, k.start);
-      else reverse_ascending(c, g, k.saddle, k.start);
+      if (k.descending)
+        reverse_descending(c, g, k.saddle, k.start);
+      else
+        reverse_ascending(c, g, k.saddle, k.start);
       saddle_used[k.saddle] = ext = 1;
       ++this_round;
     }

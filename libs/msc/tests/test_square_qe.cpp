@@ -2,7 +2,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "planar_grid.hpp"
+#include "specquad/testing/planar_grid.hpp"
 #include "specquad/msc/morse_smale_complex.hpp"
 
 using namespace specquad;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "planar_grid.hpp"
+#include "specquad/testing/planar_grid.hpp"
 #include "specquad/mesh/clean_mesh.hpp"
 #include "specquad/mesh/mesh_io.hpp"
 #include "specquad/msc/msc_geometry.hpp"
@@ -38,7 +38,8 @@ void check_invariants(const msc::MeshComplex& c, const Eigen::MatrixXd& V,
   int saddle_arcs = 0;
   for (const auto& a : m.arcs) {
     CHECK(m.nodes[a.saddle].type == msc::NodeType::Saddle);
-    CHECK(m.nodes[a.extremum].type == (a.descending ? msc::NodeType::Minimum : msc::NodeType::Maximum));
+    CHECK(m.nodes[a.extremum].type ==
+          (a.descending ? msc::NodeType::Minimum : msc::NodeType::Maximum));
     ++saddle_arcs;
   }
   CHECK(saddle_arcs == static_cast<int>(m.arcs.size()));
@@ -85,7 +86,8 @@ TEST_CASE("equal values at the two ends of an edge are ordered, not tied") {
   check_invariants(s.complex, s.grid.V, m);
   // Simulation of simplicity: the lower index wins, so exactly one of them is a minimum.
   int minima = 0;
-  for (const auto& n : m.nodes) minima += n.type == msc::NodeType::Minimum && (n.cell == a || n.cell == b);
+  for (const auto& n : m.nodes)
+    minima += n.type == msc::NodeType::Minimum && (n.cell == a || n.cell == b);
   CHECK(minima == 1);
 }
 
@@ -101,14 +103,16 @@ TEST_CASE("the analytic QE sampled on examples/square gives 25 + 40 + 16 nodes a
   for (std::size_t k = 0; k < boundary.size(); ++k) edges.row(k) << boundary[k][0], boundary[k][1];
   std::vector<int> corners;
   for (int v = 0; v < n; ++v)
-    if (std::abs(std::abs(clean.V(v, 0)) - 1) < 1e-12 && std::abs(std::abs(clean.V(v, 1)) - 1) < 1e-12)
+    if (std::abs(std::abs(clean.V(v, 0)) - 1) < 1e-12 &&
+        std::abs(std::abs(clean.V(v, 1)) - 1) < 1e-12)
       corners.push_back(v);
   REQUIRE(corners.size() == 4);
   const auto complex = msc::mesh_complex(clean.F, n, edges, corners);
   for (int periods : {4, 6}) {
     const double k = periods * std::numbers::pi, amp = -1.0 / (k * k * std::cos(k));
     Eigen::VectorXd f(n);
-    for (int v = 0; v < n; ++v) f(v) = amp * (std::cos(k * clean.V(v, 0)) + std::cos(k * clean.V(v, 1)));
+    for (int v = 0; v < n; ++v)
+      f(v) = amp * (std::cos(k * clean.V(v, 0)) + std::cos(k * clean.V(v, 1)));
     const auto m = msc::morse_smale_complex(complex, f, {});
     const auto metrics = msc::msc_metrics(complex, clean.V, m);
     INFO("n = " << periods);

@@ -27,8 +27,10 @@ std::vector<VertexRole> vertex_roles(const std::vector<VertexFan>& fans, const C
   std::vector<char> corner(static_cast<std::size_t>(n), 0);
   for (int c : curves.corners) corner[c] = 1, roles[c].on_curve = true;
   for (int v = 0; v < n; ++v) {
-    if (!fans[v].boundary) roles[v].scaling = AngleScaling::FullTurn;
-    else roles[v].scaling = corner[v] ? AngleScaling::None : AngleScaling::HalfTurn;
+    if (!fans[v].boundary)
+      roles[v].scaling = AngleScaling::FullTurn;
+    else
+      roles[v].scaling = corner[v] ? AngleScaling::None : AngleScaling::HalfTurn;
   }
   return roles;
 }

@@ -1,5 +1,5 @@
-#include <Eigen/Geometry>
 #include "specquad/operators/cotangent_laplacian.hpp"
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -63,8 +63,8 @@ SparseMatrix density_laplacian(const CotanLaplacian& cot, const Eigen::VectorXd&
   const Eigen::VectorXd m = density_mass(cot, r);
   for (Eigen::Index i = 0; i < m.size(); ++i)
     if (!(m(i) > 0.0))
-      throw InvalidInput("density_laplacian: vertex " + std::to_string(i) +
-                         " has lumped mass " + std::to_string(m(i)) + " (area * r must be > 0)");
+      throw InvalidInput("density_laplacian: vertex " + std::to_string(i) + " has lumped mass " +
+                         std::to_string(m(i)) + " (area * r must be > 0)");
   SparseMatrix L = cot.W;
   for (Eigen::Index i = 0; i < L.outerSize(); ++i)
     for (SparseMatrix::InnerIterator it(L, i); it; ++it) it.valueRef() /= m(i);

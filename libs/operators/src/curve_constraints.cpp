@@ -22,7 +22,8 @@ struct RowBuilder {
     const auto row = static_cast<std::int64_t>(rhs.size());
     for (const auto& [D, w] : terms) {
       if (w == 0.0) continue;
-      for (SparseMatrix::InnerIterator it(*D, v); it; ++it) t.emplace_back(row, it.col(), w * it.value());
+      for (SparseMatrix::InnerIterator it(*D, v); it; ++it)
+        t.emplace_back(row, it.col(), w * it.value());
     }
     rhs.push_back(c);
     out.vertex.push_back(v);
@@ -58,7 +59,8 @@ std::vector<std::vector<int>> curve_neighbours(const Eigen::MatrixXi& E, int n) 
 SparseMatrix keep_rows(const SparseMatrix& B, const std::vector<int>& rows) {
   Triplets t;
   for (std::size_t r = 0; r < rows.size(); ++r)
-    for (SparseMatrix::InnerIterator it(B, rows[r]); it; ++it) t.emplace_back(r, it.col(), it.value());
+    for (SparseMatrix::InnerIterator it(B, rows[r]); it; ++it)
+      t.emplace_back(r, it.col(), it.value());
   SparseMatrix out(static_cast<Eigen::Index>(rows.size()), B.cols());
   out.setFromTriplets(t.begin(), t.end());
   out.makeCompressed();

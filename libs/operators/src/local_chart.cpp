@@ -1,5 +1,5 @@
-#include <Eigen/Geometry>
 #include "specquad/operators/local_chart.hpp"
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -13,9 +13,12 @@ double scale_for(const VertexFan& fan, AngleScaling scaling) {
   const double sum = fan.angle_sum();
   if (!(sum > 0)) return 1.0;
   switch (scaling) {
-    case AngleScaling::FullTurn: return 2.0 * std::numbers::pi / sum;
-    case AngleScaling::HalfTurn: return std::numbers::pi / sum;
-    case AngleScaling::None: return 1.0;
+    case AngleScaling::FullTurn:
+      return 2.0 * std::numbers::pi / sum;
+    case AngleScaling::HalfTurn:
+      return std::numbers::pi / sum;
+    case AngleScaling::None:
+      return 1.0;
   }
   return 1.0;
 }
@@ -135,7 +138,8 @@ int LocalChart::index_of(int v) const {
 }
 
 LocalChart local_chart(const ChartMesh& m, int v, int rings, AngleScaling scaling) {
-  Workspace& w = workspace(static_cast<std::size_t>(m.V->rows()), static_cast<std::size_t>(m.F->rows()));
+  Workspace& w =
+      workspace(static_cast<std::size_t>(m.V->rows()), static_cast<std::size_t>(m.F->rows()));
   const VertexFan& fan = (*m.fans)[v];
   LocalChart chart;
   chart.rings = std::max(1, rings);

@@ -18,7 +18,9 @@ std::vector<std::pair<int, int>> monomials(int degree) {
 
 }  // namespace
 
-QuadraticFit fit_quadratic(const LocalChart& chart) { return fit_polynomial(chart, 2); }
+QuadraticFit fit_quadratic(const LocalChart& chart) {
+  return fit_polynomial(chart, 2);
+}
 
 QuadraticFit fit_polynomial(const LocalChart& chart, int degree) {
   const auto terms = monomials(degree);

@@ -50,8 +50,8 @@ VertexFan order_fan(int v, std::vector<Corner> corners, const Eigen::MatrixXd& V
     if (fan.boundary && by_next(corners[k].prev) < 0) fan.ring.push_back(corners[k].prev);
   }
   if (fan.faces.size() != corners.size())
-    throw TopologyError("vertex " + std::to_string(v) + ": its " +
-                        std::to_string(corners.size()) + " faces do not form one fan");
+    throw TopologyError("vertex " + std::to_string(v) + ": its " + std::to_string(corners.size()) +
+                        " faces do not form one fan");
   return fan;
 }
 

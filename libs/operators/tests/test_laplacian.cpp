@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "planar_grid.hpp"
+#include "specquad/testing/planar_grid.hpp"
 #include "specquad/operators/cotangent_laplacian.hpp"
 
 using namespace specquad;
@@ -13,12 +13,15 @@ TEST_CASE("cotangent Laplacian kills constants and linear functions on a planar 
   const Eigen::VectorXd one = Eigen::VectorXd::Ones(g.V.rows());
   CHECK((L * one).cwiseAbs().maxCoeff() < 1e-12);
   // A linear function is harmonic: L x = 0 at every interior vertex.
-  const Eigen::VectorXd lin = 0.3 * g.V.col(0) - 1.7 * g.V.col(1) + Eigen::VectorXd::Constant(g.V.rows(), 0.5);
+  const Eigen::VectorXd lin =
+      0.3 * g.V.col(0) - 1.7 * g.V.col(1) + Eigen::VectorXd::Constant(g.V.rows(), 0.5);
   const Eigen::VectorXd Llin = L * lin;
   for (int j = 1; j < g.n; ++j)
     for (int i = 1; i < g.n; ++i) CHECK(std::abs(Llin(g.index(i, j))) < 1e-10);
   // W is symmetric and the areas sum to the square's area, 4.
-  CHECK((Eigen::SparseMatrix<double>(cot.W) - Eigen::SparseMatrix<double>(cot.W.transpose())).norm() < 1e-12);
+  CHECK(
+      (Eigen::SparseMatrix<double>(cot.W) - Eigen::SparseMatrix<double>(cot.W.transpose())).norm() <
+      1e-12);
   CHECK(cot.vertex_area.sum() == Approx(4.0).epsilon(1e-12));
   CHECK(cot.n_clamped == 0);
 }

@@ -2,7 +2,7 @@
 
 #include <Eigen/SVD>
 
-#include "planar_grid.hpp"
+#include "specquad/testing/planar_grid.hpp"
 #include "specquad/operators/build_operators.hpp"
 
 using namespace specquad;
@@ -56,8 +56,10 @@ TEST_CASE("stencils are exact for quadratics on planar meshes at every kind of v
     CHECK(std::abs(fuv(v) - H(0, 1)) < 1e-9);
     CHECK(std::abs(fvv(v) - H(1, 1)) < 1e-9);
     const double x = g.V(v, 0), y = g.V(v, 1);
-    if (std::abs(std::abs(x) - 1) < 1e-15 && std::abs(std::abs(y) - 1) < 1e-15) ++checked_corners;
-    else if (std::abs(std::abs(x) - 1) < 1e-15 || std::abs(std::abs(y) - 1) < 1e-15) ++checked_boundary;
+    if (std::abs(std::abs(x) - 1) < 1e-15 && std::abs(std::abs(y) - 1) < 1e-15)
+      ++checked_corners;
+    else if (std::abs(std::abs(x) - 1) < 1e-15 || std::abs(std::abs(y) - 1) < 1e-15)
+      ++checked_boundary;
   }
   CHECK(checked_corners == 4);
   CHECK(checked_boundary == 4 * 9);

@@ -1,9 +1,9 @@
 #include "specquad/testing/testing.hpp"
 
+#include <unistd.h>
 #include <atomic>
 #include <cstdlib>
 #include <fstream>
-#include <unistd.h>
 
 namespace specquad::testing {
 
@@ -19,7 +19,8 @@ std::filesystem::path example_mesh(const std::string& model) {
 ScratchDir::ScratchDir(const std::string& tag) {
   static std::atomic<int> counter{0};
   std::filesystem::path root = std::filesystem::temp_directory_path();
-  if (const char* b = std::getenv("SPECQUAD_BINARY_DIR")) root = std::filesystem::path(b) / "scratch";
+  if (const char* b = std::getenv("SPECQUAD_BINARY_DIR"))
+    root = std::filesystem::path(b) / "scratch";
   path_ = root / (tag + "-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
   std::filesystem::remove_all(path_);
   std::filesystem::create_directories(path_);

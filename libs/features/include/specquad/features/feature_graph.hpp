@@ -17,13 +17,13 @@ enum class CurveKind : std::uint8_t { Boundary = 0, Feature = 1 };
 
 /// The curves of a mesh. Vertex indices refer to the mesh's V; lengths are in V's units.
 struct FeatureGraph {
-  Eigen::MatrixXi curve_edges;      ///< #C x 2 vertex pairs (a < b), rows sorted; boundary+feature
+  Eigen::MatrixXi curve_edges;       ///< #C x 2 vertex pairs (a < b), rows sorted; boundary+feature
   std::vector<CurveKind> edge_kind;  ///< #C
   Eigen::VectorXi edge_curve;        ///< #C: curve id of each curve edge
   /// Per curve: ordered vertex chain from one end to the other; a closed curve repeats its first
   /// vertex at the end. Curves end only at corners (or close on themselves).
   std::vector<std::vector<int>> curves;
-  std::vector<CurveKind> curve_kind;  ///< per curve (Boundary if any of its edges is boundary)
+  std::vector<CurveKind> curve_kind;     ///< per curve (Boundary if any of its edges is boundary)
   std::vector<std::uint8_t> vertex_tag;  ///< #V, a VertexTag; Corner wins over Feature/Boundary
   Eigen::VectorXi vertex_curve;          ///< #V: curve id of a non-corner curve vertex, else -1
   std::vector<int> corners;              ///< corner vertices, ascending
@@ -49,9 +49,9 @@ struct FeatureOptions {
 
 /// What detection found and dropped (for the manifest).
 struct FeatureReport {
-  int n_sharp_edges = 0;         ///< detected by angle
-  int n_user_edges = 0;          ///< given by the user (after merging duplicates)
-  int n_fragments_removed = 0;   ///< isolated feature fragments dropped
+  int n_sharp_edges = 0;        ///< detected by angle
+  int n_user_edges = 0;         ///< given by the user (after merging duplicates)
+  int n_fragments_removed = 0;  ///< isolated feature fragments dropped
   int n_fragment_edges_removed = 0;
   double removed_fragment_length = 0.0;  ///< total length dropped
 };

@@ -14,17 +14,18 @@
 namespace specquad::features {
 
 struct RefineOptions {
-  double mu = 0.25;                        ///< --refine-mu
-  std::int64_t max_vertices = 4'000'000;   ///< refuse (InvalidInput) rather than exhaust memory
+  double mu = 0.25;                       ///< --refine-mu
+  std::int64_t max_vertices = 4'000'000;  ///< refuse (InvalidInput) rather than exhaust memory
 };
 
 struct RefineResult {
-  Eigen::MatrixXd V;               ///< refined vertices; the first #V_old rows are the old ones
-  Eigen::MatrixXi F;               ///< refined faces, orientation kept
-  Eigen::VectorXd r;               ///< density at every vertex (old values kept, new interpolated)
-  Eigen::MatrixXi curve_edges;     ///< refined curve edges (a < b), sorted
+  Eigen::MatrixXd V;            ///< refined vertices; the first #V_old rows are the old ones
+  Eigen::MatrixXi F;            ///< refined faces, orientation kept
+  Eigen::VectorXd r;            ///< density at every vertex (old values kept, new interpolated)
+  Eigen::MatrixXi curve_edges;  ///< refined curve edges (a < b), sorted
   std::vector<CurveKind> edge_kind;
-  Eigen::MatrixXi parent_edge;     ///< #V x 2: the old-or-new edge each new vertex split; -1 -1 for old
+  Eigen::MatrixXi
+      parent_edge;  ///< #V x 2: the old-or-new edge each new vertex split; -1 -1 for old
   std::int64_t n_splits = 0;
 };
 

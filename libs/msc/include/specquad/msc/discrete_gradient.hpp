@@ -17,12 +17,12 @@ namespace specquad::msc {
 /// The cell complex of a manifold triangle mesh: vertices, edges E (with incident faces EF), and
 /// faces F (with their edges FE), plus which edges lie on curves and which vertices are corners.
 struct MeshComplex {
-  Eigen::MatrixXi F;              ///< #F x 3
-  mesh::EdgeTopology topo;        ///< E, EF, FE
-  std::vector<char> curve_edge;   ///< #E: edge lies on a boundary or feature curve
-  std::vector<char> curve_vertex; ///< #V: vertex lies on a curve
-  std::vector<char> corner;       ///< #V: corner vertex (forced minimum)
-  std::vector<int> edge_curve;    ///< #E: curve id of a curve edge (-1 if unknown or none)
+  Eigen::MatrixXi F;               ///< #F x 3
+  mesh::EdgeTopology topo;         ///< E, EF, FE
+  std::vector<char> curve_edge;    ///< #E: edge lies on a boundary or feature curve
+  std::vector<char> curve_vertex;  ///< #V: vertex lies on a curve
+  std::vector<char> corner;        ///< #V: corner vertex (forced minimum)
+  std::vector<int> edge_curve;     ///< #E: curve id of a curve edge (-1 if unknown or none)
   int n_vertices() const { return static_cast<int>(curve_vertex.size()); }
   int n_edges() const { return static_cast<int>(topo.E.rows()); }
   int n_faces() const { return static_cast<int>(F.rows()); }

@@ -25,9 +25,9 @@ struct Node {
 
 /// A separatrix from a saddle to an extremum.
 struct Arc {
-  int saddle;        ///< node id
-  int extremum;      ///< node id (a minimum for descending arcs, a maximum for ascending ones)
-  bool descending;   ///< along vertices and edges (true) or through faces (false)
+  int saddle;       ///< node id
+  int extremum;     ///< node id (a minimum for descending arcs, a maximum for ascending ones)
+  bool descending;  ///< along vertices and edges (true) or through faces (false)
   std::vector<int> cells;  ///< descending: the vertices from the saddle edge's end to the minimum;
                            ///< ascending: the faces from the saddle's coface to the maximum
 };

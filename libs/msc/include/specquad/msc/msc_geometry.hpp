@@ -35,10 +35,10 @@ struct MscMetrics {
   int n_minima = 0, n_saddles = 0, n_maxima = 0, n_nodes_on_curves = 0;
   int n_arcs = 0, n_cells = 0, n_quad_cells = 0;
   std::map<std::string, int> cells_by_kind;
-  int euler_characteristic = 0;  ///< of the surface
-  int euler_msc = 0;             ///< nodes - arcs + cells
-  double feature_coverage = 1.0; ///< curve edge length on descending arcs / all curve length
-  double corners_as_nodes = 1.0; ///< corners that are nodes / corners
+  int euler_characteristic = 0;        ///< of the surface
+  int euler_msc = 0;                   ///< nodes - arcs + cells
+  double feature_coverage = 1.0;       ///< curve edge length on descending arcs / all curve length
+  double corners_as_nodes = 1.0;       ///< corners that are nodes / corners
   int n_irregular_interior_nodes = 0;  ///< off-curve nodes whose valence is not 4
   std::vector<int> valence;            ///< #nodes: arcs incident to each node
 };

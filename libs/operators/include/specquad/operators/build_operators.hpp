@@ -29,14 +29,14 @@ struct OperatorInput {
 };
 
 struct Operators {
-  CotanLaplacian cot;            ///< W, vertex areas
-  SparseMatrix L;                ///< L_r (eq. 8), #V x #V
-  Eigen::VectorXd mass;          ///< r_i A_i / 3, so L = diag(mass)^-1 W
-  DerivativeStencils stencils;   ///< D_u ... D_vv and the charts
-  Eigen::MatrixXd frames;        ///< #V x 9: e_u, e_v, normal (3D, normalised coordinates)
-  Eigen::VectorXd angle_scale;   ///< #V: factor on the one-ring angles of each chart
-  Eigen::VectorXi stencil_rings; ///< #V: rings of the neighbourhood each fit used
-  CurveConstraints constraints;  ///< B, C and what each row means
+  CotanLaplacian cot;             ///< W, vertex areas
+  SparseMatrix L;                 ///< L_r (eq. 8), #V x #V
+  Eigen::VectorXd mass;           ///< r_i A_i / 3, so L = diag(mass)^-1 W
+  DerivativeStencils stencils;    ///< D_u ... D_vv and the charts
+  Eigen::MatrixXd frames;         ///< #V x 9: e_u, e_v, normal (3D, normalised coordinates)
+  Eigen::VectorXd angle_scale;    ///< #V: factor on the one-ring angles of each chart
+  Eigen::VectorXi stencil_rings;  ///< #V: rings of the neighbourhood each fit used
+  CurveConstraints constraints;   ///< B, C and what each row means
 };
 
 /// Builds every operator. Throws InvalidInput for inconsistent input sizes, SolverError where a

@@ -35,13 +35,13 @@ struct ConstraintOptions {
 };
 
 struct CurveConstraints {
-  SparseMatrix B;                     ///< #B x #V
-  Eigen::VectorXd C;                  ///< #B
-  std::vector<int> vertex;            ///< #B: the vertex each row belongs to
-  std::vector<ConstraintKind> kind;   ///< #B
-  Eigen::MatrixXd normal;             ///< #B x 2: n in the vertex's chart (0,0 for SlopeU/V)
-  int n_candidate_rows = 0;           ///< rows before dropping dependent ones
-  int n_dropped = 0;                  ///< rows dropped as (nearly) linearly dependent
+  SparseMatrix B;                    ///< #B x #V
+  Eigen::VectorXd C;                 ///< #B
+  std::vector<int> vertex;           ///< #B: the vertex each row belongs to
+  std::vector<ConstraintKind> kind;  ///< #B
+  Eigen::MatrixXd normal;            ///< #B x 2: n in the vertex's chart (0,0 for SlopeU/V)
+  int n_candidate_rows = 0;          ///< rows before dropping dependent ones
+  int n_dropped = 0;                 ///< rows dropped as (nearly) linearly dependent
   int n_constrained_vertices = 0;
   int n_corners = 0;
 };

@@ -23,16 +23,16 @@ namespace specquad::prep {
 /// Options of prep-features; every field is a flag of the same name (underscores for dashes)
 /// and a key of the manifest's "parameters".
 struct PrepOptions {
-  bool repair = false;                   ///< --repair
-  double feature_angle = 30.0;           ///< --feature-angle, degrees; 0 disables
-  double corner_angle = 40.0;            ///< --corner-angle, degrees
-  double min_fragment_length = 0.05;     ///< --min-fragment-length, normalised units
-  std::string density = "uniform";       ///< --density spec (features::parse_density_spec)
-  std::optional<double> lambda;          ///< --lambda, negative
-  std::optional<double> target_quads;    ///< --target-quads, positive
-  std::string refine = "auto";           ///< --refine auto|none
-  double refine_mu = 0.25;               ///< --refine-mu
-  std::int64_t max_vertices = 4'000'000; ///< --max-vertices, refinement limit
+  bool repair = false;                    ///< --repair
+  double feature_angle = 30.0;            ///< --feature-angle, degrees; 0 disables
+  double corner_angle = 40.0;             ///< --corner-angle, degrees
+  double min_fragment_length = 0.05;      ///< --min-fragment-length, normalised units
+  std::string density = "uniform";        ///< --density spec (features::parse_density_spec)
+  std::optional<double> lambda;           ///< --lambda, negative
+  std::optional<double> target_quads;     ///< --target-quads, positive
+  std::string refine = "auto";            ///< --refine auto|none
+  double refine_mu = 0.25;                ///< --refine-mu
+  std::int64_t max_vertices = 4'000'000;  ///< --max-vertices, refinement limit
 };
 
 /// Checks ranges and combinations (lambda < 0, target_quads > 0, not both, angles in [0,180),
@@ -53,17 +53,17 @@ struct PreparedSurface {
   Eigen::VectorXi input_vertex;          ///< #V: input file index, or -1 for refinement vertices
   features::FeatureGraph features;       ///< on the refined mesh
   features::FeatureReport feature_report;
-  double lambda = 0.0;                   ///< the wave number used by later stages
-  std::string lambda_source;             ///< "lambda", "target-quads" or "default"
-  double target_quads = 0.0;             ///< the quad count lambda corresponds to
-  double density_scale = 1.0;            ///< factor applied so min r = 1
-  double density_integral = 0.0;         ///< integral of r dA on the normalised surface
-  int n_input_vertices = 0;              ///< vertices in the input file
-  int refined_from_vertices = 0;         ///< #V before refinement (after cleaning)
+  double lambda = 0.0;            ///< the wave number used by later stages
+  std::string lambda_source;      ///< "lambda", "target-quads" or "default"
+  double target_quads = 0.0;      ///< the quad count lambda corresponds to
+  double density_scale = 1.0;     ///< factor applied so min r = 1
+  double density_integral = 0.0;  ///< integral of r dA on the normalised surface
+  int n_input_vertices = 0;       ///< vertices in the input file
+  int refined_from_vertices = 0;  ///< #V before refinement (after cleaning)
   int refined_from_faces = 0;
   std::int64_t n_refine_splits = 0;
-  double min_angle_before_deg = 0.0;     ///< smallest triangle angle before refinement
-  double min_angle_deg = 0.0;            ///< and after
+  double min_angle_before_deg = 0.0;  ///< smallest triangle angle before refinement
+  double min_angle_deg = 0.0;         ///< and after
 };
 
 /// Runs the stage on a polygon soup read from `label` (used in messages). `user_edges` are the

@@ -28,12 +28,30 @@ std::size_t dtype_size(DType t);
 
 template <class T>
 constexpr DType dtype_of();
-template <> constexpr DType dtype_of<double>() { return DType::Float64; }
-template <> constexpr DType dtype_of<float>() { return DType::Float32; }
-template <> constexpr DType dtype_of<std::int32_t>() { return DType::Int32; }
-template <> constexpr DType dtype_of<std::int64_t>() { return DType::Int64; }
-template <> constexpr DType dtype_of<std::uint8_t>() { return DType::UInt8; }
-template <> constexpr DType dtype_of<std::uint32_t>() { return DType::UInt32; }
+template <>
+constexpr DType dtype_of<double>() {
+  return DType::Float64;
+}
+template <>
+constexpr DType dtype_of<float>() {
+  return DType::Float32;
+}
+template <>
+constexpr DType dtype_of<std::int32_t>() {
+  return DType::Int32;
+}
+template <>
+constexpr DType dtype_of<std::int64_t>() {
+  return DType::Int64;
+}
+template <>
+constexpr DType dtype_of<std::uint8_t>() {
+  return DType::UInt8;
+}
+template <>
+constexpr DType dtype_of<std::uint32_t>() {
+  return DType::UInt32;
+}
 
 /// An n-dimensional array in C order: `data` holds product(shape) elements of `dtype`,
 /// little-endian. A 0-d array has an empty shape and one element.
@@ -98,8 +116,9 @@ NpyArray vector_to_npy(const std::vector<T>& v) {
 template <class T>
 Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> npy_to_matrix(const NpyArray& a) {
   const T* p = a.as<T>();
-  if (a.shape.size() > 2) throw InvalidInput("array has " + std::to_string(a.shape.size()) +
-                                             " dimensions, expected 1 or 2");
+  if (a.shape.size() > 2)
+    throw InvalidInput("array has " + std::to_string(a.shape.size()) +
+                       " dimensions, expected 1 or 2");
   const Eigen::Index rows = a.shape.empty() ? 1 : a.shape[0];
   const Eigen::Index cols = a.shape.size() == 2 ? a.shape[1] : 1;
   using RowMajor = Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
