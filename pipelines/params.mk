@@ -32,6 +32,8 @@ QE_MODE ?= auto
 PERSISTENCE ?= 0.01
 # Later stages (used once they exist).
 VIB_ITERS ?= 10
+VIB_OMEGA ?= 0.1
+VIB_XI ?= 100
 SUBDIV ?= 1
 
 # LAMBDA wins over QUADS, so LAMBDA=-2000 on the command line overrides an example's QUADS.
@@ -44,6 +46,7 @@ PREP_ARGS := --mesh $(INPUT) $(WAVE_ARGS) --density $(DENSITY) --feature-angle $
 OPS_ARGS := --max-stencil-condition $(STENCIL_CONDITION) --dependence-tolerance $(DEPENDENCE_TOL)
 QE_ARGS := --solver $(SOLVER) --mode $(QE_MODE)
 MSC_ARGS := --persistence $(PERSISTENCE)
+VIB_ARGS := --iters $(VIB_ITERS) --omega $(VIB_OMEGA) --xi $(VIB_XI)
 
 .PHONY: help
 help:

@@ -27,6 +27,7 @@ ifeq ($(filter test build deps configure clean-build help,$(MAKECMDGOALS)),)
   $(call record_params,prep,$(PREP_ARGS))
   $(call record_params,ops,$(OPS_ARGS))
   $(call record_params,qe,$(QE_ARGS))
+  $(call record_params,vib,$(VIB_ARGS))
   $(call record_params,msc,$(MSC_ARGS))
 endif
 
@@ -54,6 +55,10 @@ $(STATE)/ops: $(STATE)/prep $(call params_file,ops) $(BIN)/build-operators
 
 $(STATE)/qe: $(STATE)/ops $(call params_file,qe) $(BIN)/solve-qe
 	$(BIN)/solve-qe --in $< --out $@ $(QE_ARGS)
+	@touch $@
+
+$(STATE)/vib: $(STATE)/qe $(call params_file,vib) $(BIN)/enhance-vibration
+	$(BIN)/enhance-vibration --in $< --out $@ $(VIB_ARGS)
 	@touch $@
 
 $(STATE)/msc: $(STATE)/$(MSC_INPUT) $(call params_file,msc) $(BIN)/extract-msc
