@@ -21,15 +21,23 @@ int EdgeTopology::find(int a, int b) const {
 }
 
 EdgeTopology edge_topology(const Eigen::MatrixXi& F, int n_vertices) {
-  // Half-edges (min, max, face, slot), sorted so that equal edges are adjacent.
-  std::vector<std::array<int, 4>> half;
-  half.reserve(static_cast<std::size_t>(F.rows()) * 3);
+  // Half-edges (min, max, face, slot), bucketed by their smaller vertex (a counting sort) and
+  // sorted within each bucket, so that equal edges are adjacent and edges come out sorted.
+  const std::size_t n_half = static_cast<std::size_t>(F.rows()) * 3;
+  std::vector<std::size_t> start(static_cast<std::size_t>(n_vertices) + 1, 0);
+  for (int f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) ++start[std::min(F(f, k), F(f, (k + 1) % 3)) + 1];
+  for (int v = 0; v < n_vertices; ++v) start[v + 1] += start[v];
+  std::vector<std::array<int, 4>> half(n_half);
+  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
   for (int f = 0; f < F.rows(); ++f)
     for (int k = 0; k < 3; ++k) {
       const int a = F(f, k), b = F(f, (k + 1) % 3);
-      half.push_back({std::min(a, b), std::max(a, b), f, k});
+      half[fill[std::min(a, b)]++] = {std::min(a, b), std::max(a, b), f, k};
     }
-  std::sort(half.begin(), half.end());
+  for (int v = 0; v < n_vertices; ++v)
+    std::sort(half.begin() + static_cast<std::ptrdiff_t>(start[v]),
+              half.begin() + static_cast<std::ptrdiff_t>(start[v + 1]));
 
   EdgeTopology t;
   t.FE.resize(F.rows(), 3);

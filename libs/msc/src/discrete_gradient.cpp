@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <numeric>
-#include <queue>
 #include <tuple>
 
 namespace specquad::msc {
@@ -18,21 +17,51 @@ struct StarCell {
     return std::tie(first, second, is_face, id) > std::tie(o.first, o.second, o.is_face, o.id);
   }
 };
-using MinQueue = std::priority_queue<StarCell, std::vector<StarCell>, std::greater<StarCell>>;
+/// A min-heap over a reused buffer (lower stars are small; this avoids an allocation per vertex).
+class MinQueue {
+ public:
+  void clear() { heap_.clear(); }
+  bool empty() const { return heap_.empty(); }
+  const StarCell& top() const { return heap_.front(); }
+  void push(const StarCell& c) {
+    heap_.push_back(c);
+    std::push_heap(heap_.begin(), heap_.end(), std::greater<StarCell>());
+  }
+  void pop() {
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<StarCell>());
+    heap_.pop_back();
+  }
 
-/// Incidence lists: edges and faces around each vertex.
-struct Stars {
-  std::vector<std::vector<int>> edges, faces;
+ private:
+  std::vector<StarCell> heap_;
 };
+
+/// Incidence lists in CSR form: the edges and faces around each vertex.
+struct Stars {
+  std::vector<int> edge_start, edges, face_start, faces;
+};
+
+void csr_fill(int n, const std::vector<int>& owner_of, int items_per, std::vector<int>& start,
+              std::vector<int>& items) {
+  start.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (int v : owner_of) ++start[v + 1];
+  for (int v = 0; v < n; ++v) start[v + 1] += start[v];
+  items.resize(owner_of.size());
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (std::size_t k = 0; k < owner_of.size(); ++k)
+    items[fill[owner_of[k]]++] = static_cast<int>(k) / items_per;
+}
 
 Stars vertex_stars(const MeshComplex& c) {
   Stars s;
-  s.edges.resize(c.n_vertices());
-  s.faces.resize(c.n_vertices());
-  for (int e = 0; e < c.n_edges(); ++e)
-    for (int k = 0; k < 2; ++k) s.edges[c.topo.E(e, k)].push_back(e);
+  std::vector<int> owner;
+  owner.reserve(static_cast<std::size_t>(c.n_edges()) * 2);
+  for (int e = 0; e < c.n_edges(); ++e) owner.push_back(c.topo.E(e, 0)), owner.push_back(c.topo.E(e, 1));
+  csr_fill(c.n_vertices(), owner, 2, s.edge_start, s.edges);
+  owner.clear();
   for (int f = 0; f < c.n_faces(); ++f)
-    for (int k = 0; k < 3; ++k) s.faces[c.F(f, k)].push_back(f);
+    for (int k = 0; k < 3; ++k) owner.push_back(c.F(f, k));
+  csr_fill(c.n_vertices(), owner, 3, s.face_start, s.faces);
   return s;
 }
 
@@ -42,16 +71,19 @@ class LowerStar {
             std::vector<char>& done)
       : c_(c), rank_(rank), g_(g), done_(done) {}
 
-  void process(int v, const std::vector<int>& star_edges, const std::vector<int>& star_faces) {
+  void process(int v, const Stars& stars) {
     v_ = v;
     edges_.clear();
     faces_.clear();
-    for (int e : star_edges)
+    for (int k = stars.edge_start[v]; k < stars.edge_start[v + 1]; ++k) {
+      const int e = stars.edges[k];
       if (rank_[c_.other_vertex(e, v)] < rank_[v]) edges_.push_back(e);
-    for (int f : star_faces) {
+    }
+    for (int k = stars.face_start[v]; k < stars.face_start[v + 1]; ++k) {
+      const int f = stars.faces[k];
       bool lower = true;
       for (int k = 0; k < 3; ++k) lower &= (c_.F(f, k) == v || rank_[c_.F(f, k)] < rank_[v]);
-      if (lower) faces_.push_back(f);
+      if (lower) faces_.push_back(f), face_star_[f] = v;
     }
     pair_vertex();
     pair_rest();
@@ -100,7 +132,10 @@ class LowerStar {
 
   /// Robins et al.'s queues over the remaining (non-curve) edges and the faces.
   void pair_rest() {
-    MinQueue zero, one;
+    MinQueue& zero = zero_;
+    MinQueue& one = one_;
+    zero.clear();
+    one.clear();
     for (int e : edges_)
       if (!done_[e]) zero.push(edge_cell(e));
     for (int f : faces_)
@@ -142,13 +177,14 @@ class LowerStar {
     for (int k = 0; k < 2; ++k) {
       const int f = c_.topo.EF(e, k);
       if (f < 0 || face_done_[f]) continue;
-      if (std::find(faces_.begin(), faces_.end(), f) == faces_.end()) continue;
+      if (face_star_[f] != v_) continue;  // not in this lower star
       if (unclassified_faces(f) == 1) one.push(face_cell(f));
     }
   }
 
  public:
   std::vector<char> face_done_;
+  std::vector<int> face_star_;  ///< the vertex whose lower star a face is in (set when visited)
 
  private:
   const MeshComplex& c_;
@@ -157,6 +193,7 @@ class LowerStar {
   std::vector<char>& done_;
   int v_ = -1;
   std::vector<int> edges_, faces_;
+  MinQueue zero_, one_;
 };
 
 }  // namespace
@@ -181,7 +218,8 @@ DiscreteGradient discrete_gradient(const MeshComplex& c, const std::vector<int>&
   std::vector<char> edge_done(c.n_edges(), 0);
   LowerStar star(c, rank, g, edge_done);
   star.face_done_.assign(c.n_faces(), 0);
-  for (int v = 0; v < c.n_vertices(); ++v) star.process(v, stars.edges[v], stars.faces[v]);
+  star.face_star_.assign(c.n_faces(), -1);
+  for (int v = 0; v < c.n_vertices(); ++v) star.process(v, stars);
   return g;
 }
 
