@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
       "Every .npy array of this state whose first dimension is #V becomes point data, #F cell "
       "data (#V first when #V == #F); other arrays are skipped (listed with --verbose). When the "
       "mesh comes from upstream, that state's density r is added as point data. Exit 2 if no "
-      "mesh is found.");
+      "mesh is found. For an msc state, the complex's nodes and arcs also go to OUT's siblings "
+      "<stem>.nodes.vtu and <stem>.arcs.vtu.");
   vtu->add_option("DIR", dir, "State directory (holds manifest.json)")->required();
   vtu->add_option("OUT", out, "Output .vtu file (overwritten)")->required();
 

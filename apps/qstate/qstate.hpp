@@ -3,6 +3,8 @@
 
 #include <filesystem>
 
+#include "specquad/store/state.hpp"
+
 namespace specquad::qstate {
 
 /// Prints a readable summary of the state at `dir` to stdout.
@@ -14,5 +16,9 @@ void verify(const std::filesystem::path& dir);
 
 /// Writes the state's mesh and its per-vertex / per-face arrays to `out` (VTK XML .vtu).
 void export_vtu(const std::filesystem::path& dir, const std::filesystem::path& out);
+
+/// For an msc state: also writes OUT's siblings <stem>.nodes.vtu and <stem>.arcs.vtu. Returns
+/// false (and writes nothing) for other states.
+bool export_msc_extras(const store::StateReader& state, const std::filesystem::path& out);
 
 }  // namespace specquad::qstate

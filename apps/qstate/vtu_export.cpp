@@ -85,6 +85,7 @@ void export_vtu(const std::filesystem::path& dir, const std::filesystem::path& o
     if (!r.shape.empty() && r.shape[0] == V.rows()) point_fields.push_back({"r", std::move(r)});
   }
   store::write_vtu(out, V, F, point_fields, cell_fields);
+  export_msc_extras(state, out);
   log_info("qstate: wrote " + out.string() + " (" + std::to_string(V.rows()) + " points, " +
            std::to_string(F.rows()) + " cells, " + std::to_string(point_fields.size()) +
            " point arrays, " + std::to_string(cell_fields.size()) + " cell arrays)");

@@ -69,3 +69,21 @@ def case_block_layout():
 
 def case_beetle_layout():
     check_model("beetle")
+
+
+def case_qstate_vtu_shows_nodes_arcs_and_f():
+    import xml.etree.ElementTree as ET
+    k = 4 * math.pi
+    m = chain("square", "--lambda", -k * k)
+    msc = harness.OUT / "square" / "msc"
+    out = harness.OUT / "square-msc.vtu"
+    run("qstate", "vtu", msc, out)
+    piece = ET.parse(out).getroot().find("UnstructuredGrid/Piece")
+    expect("f" in {a.get("Name") for a in piece.find("PointData")}, "f is not in the mesh file")
+    nodes = ET.parse(harness.OUT / "square-msc.nodes.vtu").getroot().find("UnstructuredGrid/Piece")
+    expect_equal(int(nodes.get("NumberOfPoints")), m["n_minima"] + m["n_saddles"] + m["n_maxima"],
+                 "nodes in the nodes file")
+    arcs = ET.parse(harness.OUT / "square-msc.arcs.vtu").getroot().find("UnstructuredGrid/Piece")
+    cells = arcs.find("CellData")
+    ids = [a for a in cells if a.get("Name") == "arc"][0].text.split()
+    expect_equal(len(set(ids)), m["n_arcs"], "arcs in the arcs file")

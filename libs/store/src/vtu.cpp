@@ -11,6 +11,7 @@
 namespace specquad::store {
 namespace {
 
+constexpr int kVtkVertex = 1;
 constexpr int kVtkLine = 3;
 constexpr int kVtkTriangle = 5;
 constexpr int kVtkQuad = 9;
@@ -117,9 +118,9 @@ void write_field(std::ostream& out, const VtuField& f, std::int64_t expected_row
 void check_mesh(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
   if (V.cols() != 3 && V.cols() != 2)
     throw InvalidInput("vtu: V has " + std::to_string(V.cols()) + " columns, expected 3 (or 2)");
-  if (F.rows() > 0 && F.cols() != 2 && F.cols() != 3 && F.cols() != 4)
+  if (F.rows() > 0 && (F.cols() < 1 || F.cols() > 4))
     throw InvalidInput("vtu: F has " + std::to_string(F.cols()) +
-                       " columns, expected 2 (lines), 3 (triangles) or 4 (quads)");
+                       " columns, expected 1 (points), 2 (lines), 3 (triangles) or 4 (quads)");
   for (Eigen::Index f = 0; f < F.rows(); ++f)
     for (Eigen::Index k = 0; k < F.cols(); ++k)
       if (F(f, k) < 0 || F(f, k) >= V.rows())
@@ -137,7 +138,10 @@ void write_points_and_cells(std::ostream& out, const Eigen::MatrixXd& V, const E
   });
   out << "        </DataArray>\n      </Points>\n      <Cells>\n";
   const std::int64_t corners = F.cols();
-  const int type = corners == 2 ? kVtkLine : corners == 4 ? kVtkQuad : kVtkTriangle;
+  const int type = corners == 1   ? kVtkVertex
+                   : corners == 2 ? kVtkLine
+                   : corners == 4 ? kVtkQuad
+                                  : kVtkTriangle;
   out << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
   write_values(out, F.rows() * corners, corners < 1 ? 1 : corners,
                [&](std::int64_t i) { return std::to_string(F(i / corners, i % corners)); });
