@@ -14,9 +14,14 @@ function(specquad_case file case)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cases/run.py ${file} ${case}
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties("integration: ${file}.${case}" PROPERTIES
-    ENVIRONMENT "${case_env}" TIMEOUT 600)
+    ENVIRONMENT "${case_env}" TIMEOUT 600 FIXTURES_REQUIRED test_out)
   set_property(GLOBAL APPEND PROPERTY specquad_cases "integration: ${file}.${case}")
 endfunction()
+
+# A fresh output tree for every ctest run, so the validator sees only this run's manifests.
+add_test(NAME "integration: fresh test-out directory"
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${SPECQUAD_TEST_OUT})
+set_tests_properties("integration: fresh test-out directory" PROPERTIES FIXTURES_SETUP test_out)
 
 # Discover cases: every function named case_* in tests/cases/<file>.py.
 file(GLOB case_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cases/test_*.py)

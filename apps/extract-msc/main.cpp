@@ -43,7 +43,7 @@ void run(const Paths& p, const msc::MscOptions& o, const std::string& command) {
   state.timer() = timer;
   state.timer().start("write state");
   state.set_command(command);
-  state.parameters() = store::Json{{"persistence", o.persistence}};
+  state.parameters() = store::Json{{"persistence", o.persistence}, {"repair", o.repair}};
   state.add_input_state("qe", qe);
   msc::write_msc_state(in, complex, state);
   state.timer().stop();
@@ -69,6 +69,9 @@ int main(int argc, char** argv) {
                  "fraction of the range of f (corners are never cancelled)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  app.add_flag("--repair,!--no-repair", options.repair,
+               "Repair degenerate cells by cancelling an extremum enclosed by one saddle's two "
+               "arcs (default on)");
   add_common_options(app);
   return stage_main(app, argc, argv, [&] { run(paths, options, command_line(argc, argv)); });
 }

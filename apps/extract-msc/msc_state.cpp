@@ -93,6 +93,7 @@ void fill_metrics(const MscMetrics& m, const MorseSmaleComplex& msc, store::Json
   j["n_irregular_interior_nodes"] = m.n_irregular_interior_nodes;
   j["persistence_threshold"] = msc.persistence_threshold;
   j["n_pairs_cancelled"] = msc.n_pairs_cancelled;
+  j["n_cells_repaired"] = msc.n_cells_repaired;
   j["warnings"] = msc.warnings;
 }
 

@@ -42,8 +42,9 @@ void write_arcs(const store::StateReader& s, const std::filesystem::path& file) 
     }
   Eigen::MatrixXi E(static_cast<Eigen::Index>(segments.size()), 2);
   for (std::size_t k = 0; k < segments.size(); ++k) E.row(k) << segments[k][0], segments[k][1];
-  store::write_vtu(file, P, E, {},
-                   {{"arc", store::vector_to_npy(arc_id)}, {"arc_descending", store::vector_to_npy(arc_desc)}});
+  store::write_vtu(
+      file, P, E, {},
+      {{"arc", store::vector_to_npy(arc_id)}, {"arc_descending", store::vector_to_npy(arc_desc)}});
 }
 
 }  // namespace

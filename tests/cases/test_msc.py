@@ -45,6 +45,10 @@ def check_model(model):
             prep_args += ["--lambda", line.split("=", 1)[1].strip()]
         if line.startswith("QUADS ?="):
             prep_args += ["--target-quads", line.split("=", 1)[1].strip()]
+        if line.startswith("FEATURE_ANGLE ?="):
+            prep_args += ["--feature-angle", line.split("=", 1)[1].strip()]
+        if line.startswith("DENSITY ?="):
+            prep_args += ["--density", line.split("=", 1)[1].strip()]
     m = chain(model, *prep_args)
     print(f"{model}: {m['n_cells']} cells, {m['n_quad_cells']} quads, by kind {m['cells_by_kind']}, "
           f"irregular interior nodes {m['n_irregular_interior_nodes']}, warnings {len(m['warnings'])}")
@@ -62,13 +66,16 @@ def case_fandisk_layout():
     check_model("fandisk")
 
 
-@harness.expected_failure("one repeated-node cell (a degenerate quad) and no local repair rule yet")
 def case_block_layout():
     check_model("block")
 
 
 def case_beetle_layout():
     check_model("beetle")
+
+
+def case_bunny_layout():
+    check_model("bunny")
 
 
 def case_qstate_vtu_shows_nodes_arcs_and_f():

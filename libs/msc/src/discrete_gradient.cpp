@@ -56,7 +56,8 @@ Stars vertex_stars(const MeshComplex& c) {
   Stars s;
   std::vector<int> owner;
   owner.reserve(static_cast<std::size_t>(c.n_edges()) * 2);
-  for (int e = 0; e < c.n_edges(); ++e) owner.push_back(c.topo.E(e, 0)), owner.push_back(c.topo.E(e, 1));
+  for (int e = 0; e < c.n_edges(); ++e)
+    owner.push_back(c.topo.E(e, 0)), owner.push_back(c.topo.E(e, 1));
   csr_fill(c.n_vertices(), owner, 2, s.edge_start, s.edges);
   owner.clear();
   for (int f = 0; f < c.n_faces(); ++f)

@@ -97,6 +97,42 @@ void warn_about_corners(const MeshComplex& c, MorseSmaleComplex& msc) {
   }
 }
 
+/// Nodes, arcs, labels and cells from the current gradient.
+void build_complex(const MeshComplex& c, const DiscreteGradient& g, MorseSmaleComplex& msc) {
+  msc.nodes.clear();
+  msc.arcs.clear();
+  msc.cells.clear();
+  std::vector<int> vertex_node, face_node;
+  collect_nodes(c, g, msc, vertex_node, face_node);
+  trace_arcs(c, g, msc, vertex_node, face_node);
+  label_manifolds(c, g, msc, vertex_node, face_node);
+  detail::build_cells(c, g, msc);
+}
+
+/// The local repair rule for a degenerate cell m-s-M-s (both descending arcs of saddle s end at m,
+/// enclosing a loop): an extremum inside the loop that has only the one arc to s is cancelled
+/// with s, whatever its persistence. Returns the number of cells repaired.
+int repair_enclosed_extrema(const MeshComplex& c, DiscreteGradient& g, MorseSmaleComplex& msc) {
+  std::vector<int> valence(msc.nodes.size(), 0);
+  for (const Arc& a : msc.arcs) ++valence[a.extremum];
+  int repaired = 0;
+  for (const Cell& cell : msc.cells) {
+    if (cell.kind != CellKind::RepeatedNode && cell.kind != CellKind::Bigon) continue;
+    for (const Arc& a : msc.arcs) {
+      if (valence[a.extremum] != 1) continue;
+      const bool in_cell =
+          std::find(cell.corners.begin(), cell.corners.end(), a.saddle) != cell.corners.end() &&
+          std::find(cell.corners.begin(), cell.corners.end(), a.extremum) != cell.corners.end();
+      if (!in_cell) continue;
+      if (cancel_pair(c, g, msc.nodes[a.saddle].cell, a.cells.front(), a.descending)) {
+        ++repaired;
+        break;
+      }
+    }
+  }
+  return repaired;
+}
+
 }  // namespace
 
 std::string cell_kind_name(CellKind k) {
@@ -125,11 +161,13 @@ MorseSmaleComplex morse_smale_complex(const MeshComplex& c, const Eigen::VectorX
   DiscreteGradient g = discrete_gradient(c, vertex_ranks(f));
   msc.persistence_threshold = o.persistence * (f.maxCoeff() - f.minCoeff());
   msc.n_pairs_cancelled = simplify_by_persistence(c, f, msc.persistence_threshold, g);
-  std::vector<int> vertex_node, face_node;
-  collect_nodes(c, g, msc, vertex_node, face_node);
-  trace_arcs(c, g, msc, vertex_node, face_node);
-  label_manifolds(c, g, msc, vertex_node, face_node);
-  detail::build_cells(c, g, msc);
+  build_complex(c, g, msc);
+  for (int round = 0; o.repair && round < 8; ++round) {
+    const int repaired = repair_enclosed_extrema(c, g, msc);
+    if (repaired == 0) break;
+    msc.n_cells_repaired += repaired;
+    build_complex(c, g, msc);
+  }
   warn_about_corners(c, msc);
   return msc;
 }

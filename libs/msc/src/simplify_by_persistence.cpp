@@ -86,6 +86,21 @@ bool still_cancellable(const MeshComplex& c, const DiscreteGradient& g, const Ca
 
 }  // namespace
 
+bool cancel_pair(const MeshComplex& c, DiscreteGradient& g, int saddle, int start,
+                 bool descending) {
+  const int extremum = descending ? descend(c, g, start).back() : ascend(c, g, start).back();
+  if (descending && (c.corner[extremum] || c.curve_vertex[extremum] != c.curve_edge[saddle]))
+    return false;
+  if (!descending && c.curve_edge[saddle]) return false;
+  const Candidate k{0.0, saddle, descending, start, extremum};
+  if (!g.edge_critical(saddle) || !still_cancellable(c, g, k)) return false;
+  if (descending)
+    reverse_descending(c, g, saddle, start);
+  else
+    reverse_ascending(c, g, saddle, start);
+  return true;
+}
+
 int simplify_by_persistence(const MeshComplex& c, const Eigen::VectorXd& f, double threshold,
                             DiscreteGradient& g) {
   int cancelled = 0;

@@ -82,7 +82,8 @@ TEST_CASE("equal values at the two ends of an edge are ordered, not tied") {
   Eigen::VectorXd f = Eigen::VectorXd::Zero(s.grid.V.rows());
   const int a = s.grid.index(5, 6), b = s.grid.index(6, 6);
   f(a) = f(b) = -1.0;  // two equal minima joined by an edge
-  const auto m = msc::morse_smale_complex(s.complex, f, {0.0});
+  check_invariants(s.complex, s.grid.V, msc::morse_smale_complex(s.complex, f, {0.0, true}));
+  const auto m = msc::morse_smale_complex(s.complex, f, {0.0, false});  // the raw complex
   check_invariants(s.complex, s.grid.V, m);
   // Simulation of simplicity: the lower index wins, so exactly one of them is a minimum.
   int minima = 0;

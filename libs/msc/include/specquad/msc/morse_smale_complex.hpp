@@ -56,6 +56,10 @@ struct MscOptions {
   /// Cancel min-saddle and saddle-max pairs whose persistence is below this fraction of the range
   /// of f. --persistence
   double persistence = 0.01;
+  /// Remove degenerate cells (a saddle whose two arcs end at one extremum, enclosing an extremum
+  /// with a single arc) by cancelling the enclosed extremum with that saddle. --repair /
+  /// --no-repair
+  bool repair = true;
 };
 
 struct MorseSmaleComplex {
@@ -65,6 +69,7 @@ struct MorseSmaleComplex {
   std::vector<int> vertex_minimum;  ///< #V: node id of the minimum each vertex flows down to
   std::vector<int> face_maximum;    ///< #F: node id of the maximum each face flows up to
   int n_pairs_cancelled = 0;
+  int n_cells_repaired = 0;  ///< degenerate cells removed by cancelling an enclosed extremum
   double persistence_threshold = 0.0;  ///< absolute, in units of f
   std::vector<std::string> warnings;   ///< curve stretches where f does not behave, etc.
 };
@@ -79,6 +84,11 @@ MorseSmaleComplex morse_smale_complex(const MeshComplex& complex, const Eigen::V
 /// pairs down; for a face, following face->edge->other face up. Returns the cells visited.
 std::vector<int> descend(const MeshComplex& c, const DiscreteGradient& g, int vertex);
 std::vector<int> ascend(const MeshComplex& c, const DiscreteGradient& g, int face);
+
+/// Cancels the saddle edge `saddle` with the extremum its gradient path from `start` (an end vertex
+/// if `descending`, else a coface) reaches, by reversing that path. Refuses (returns false) if the
+/// pair is not joined by exactly one path, crosses strata, or the extremum is a corner.
+bool cancel_pair(const MeshComplex& c, DiscreteGradient& g, int saddle, int start, bool descending);
 
 /// Cancels pairs below `threshold` (absolute) in order of persistence, never touching corners and
 /// never pairing across strata (curve cells only with curve cells). Returns the number cancelled.
