@@ -5,6 +5,6 @@ add_library(specquad_core
   src/log.cpp
   src/stage_main.cpp)
 target_include_directories(specquad_core PUBLIC include)
-target_link_libraries(specquad_core PUBLIC CLI11::CLI11)
+target_link_libraries(specquad_core PUBLIC CLI11::CLI11 ${CMAKE_DL_LIBS})
 target_compile_definitions(specquad_core PUBLIC SPECQUAD_VERSION="${PROJECT_VERSION}")
 specquad_add_lib_tests(core)

@@ -1,6 +1,9 @@
 #include "specquad/core/stage_main.hpp"
 
+#include <dlfcn.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 
 #include "specquad/core/errors.hpp"
@@ -19,6 +22,18 @@ std::string shell_quote(const std::string& s) {
   for (char c : s) out += (c == '\'') ? std::string("'\\''") : std::string(1, c);
   return out + "'";
 }
+/// OpenBLAS (CHOLMOD's BLAS on Debian) runs one thread unless OPENBLAS_NUM_THREADS says
+/// otherwise: its spinning threads slowed factorisations 10-20x on a loaded 2-core machine (a
+/// batch of stages, a cluster node shared with others), and its thread count enters the rounding,
+/// so one thread also makes output bytes independent of the machine. Looked up at run time, so
+/// another BLAS behind libblas.so.3 is left alone.
+void configure_blas_threads() {
+  if (std::getenv("OPENBLAS_NUM_THREADS")) return;
+  using SetThreads = void (*)(int);
+  if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
+    set(1);
+}
+
 }  // namespace
 
 void add_common_options(CLI::App& app) {
@@ -42,6 +57,7 @@ int stage_main(CLI::App& app, int argc, char** argv, const std::function<void()>
     return kExitBadInput;
   }
   set_verbosity(g_quiet ? Verbosity::Quiet : (g_verbose ? Verbosity::Verbose : Verbosity::Normal));
+  configure_blas_threads();
   try {
     body();
     return kExitOk;

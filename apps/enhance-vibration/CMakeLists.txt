@@ -1,0 +1,2 @@
+add_executable(enhance-vibration main.cpp)
+target_link_libraries(enhance-vibration PRIVATE specquad_vibration specquad_store specquad_core)
