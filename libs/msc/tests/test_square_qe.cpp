@@ -2,8 +2,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "specquad/testing/planar_grid.hpp"
 #include "specquad/msc/morse_smale_complex.hpp"
+#include "specquad/testing/planar_grid.hpp"
 
 using namespace specquad;
 

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <numbers>
 
-#include "specquad/testing/planar_grid.hpp"
 #include "specquad/mesh/clean_mesh.hpp"
 #include "specquad/mesh/mesh_io.hpp"
 #include "specquad/msc/msc_geometry.hpp"
+#include "specquad/testing/planar_grid.hpp"
 #include "specquad/testing/testing.hpp"
 
 using namespace specquad;

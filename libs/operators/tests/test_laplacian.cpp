@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
-#include "specquad/testing/planar_grid.hpp"
 #include "specquad/operators/cotangent_laplacian.hpp"
+#include "specquad/testing/planar_grid.hpp"
 
 using namespace specquad;
 

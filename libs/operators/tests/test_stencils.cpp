@@ -2,8 +2,8 @@
 
 #include <Eigen/SVD>
 
-#include "specquad/testing/planar_grid.hpp"
 #include "specquad/operators/build_operators.hpp"
+#include "specquad/testing/planar_grid.hpp"
 
 using namespace specquad;
 

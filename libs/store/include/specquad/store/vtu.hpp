@@ -19,9 +19,9 @@ struct VtuField {
   NpyArray values;
 };
 
-/// Writes V (#V x 3) and F (#F x 3 triangles, #F x 4 quads, #F x 2 lines or #F x 1 points) to `file` with the
-/// given point and cell fields. Throws InvalidInput if a field's first dimension does not match,
-/// IoError if the file cannot be written.
+/// Writes V (#V x 3) and F (#F x 3 triangles, #F x 4 quads, #F x 2 lines or #F x 1 points) to
+/// `file` with the given point and cell fields. Throws InvalidInput if a field's first dimension
+/// does not match, IoError if the file cannot be written.
 void write_vtu(const std::filesystem::path& file, const Eigen::MatrixXd& V,
                const Eigen::MatrixXi& F, const std::vector<VtuField>& point_fields,
                const std::vector<VtuField>& cell_fields);
