@@ -1,6 +1,8 @@
 // build-operators: prep state -> ops state (L_r, mass, frames, derivative stencils, B and C).
 // See PIPELINE.md ("Stages") and docs/DESIGN.md ("The ops state").
 
+#include <map>
+
 #include <CLI/CLI.hpp>
 
 #include "ops_state.hpp"
@@ -18,6 +20,14 @@ struct Paths {
 void add_options(CLI::App& app, Paths& p, operators::OperatorOptions& o) {
   app.add_option("--in", p.in, "Input prep state (from prep-features)")->required();
   app.add_option("--out", p.out, "Output ops state directory (written atomically)")->required();
+  static const std::map<std::string, operators::MassLumping> lumpings{
+      {"voronoi", operators::MassLumping::Voronoi},
+      {"barycentric", operators::MassLumping::Barycentric}};
+  app.add_option("--mass", o.mass,
+                 "Lumped vertex areas of L_r: voronoi (mixed Voronoi areas, Meyer et al. 2002) or "
+                 "barycentric (A_i / 3, eq. 8 literally)")
+      ->transform(CLI::CheckedTransformer(lumpings, CLI::ignore_case))
+      ->default_str("voronoi");
   app.add_option("--max-stencil-condition", o.stencil.max_condition,
                  "Refit a vertex's quadratic on one more ring when the condition number of its "
                  "scaled design matrix exceeds this")

@@ -54,7 +54,8 @@ OperatorInput read_prep_state(const store::StateReader& prep) {
 }
 
 store::Json parameters_json(const OperatorOptions& o) {
-  return store::Json{{"max_stencil_condition", o.stencil.max_condition},
+  return store::Json{{"mass", o.mass == MassLumping::Voronoi ? "voronoi" : "barycentric"},
+                     {"max_stencil_condition", o.stencil.max_condition},
                      {"max_stencil_rings", o.stencil.max_rings},
                      {"curve_fit_degree", o.stencil.curve_fit_degree},
                      {"curve_fit_points", o.stencil.curve_fit_points},

@@ -49,14 +49,12 @@ def case_square_n4_matches_analytic_qe():
     check_square_eigenvalue(4)
 
 
-@harness.expected_failure("shape error 1.3% > 1%: the barycentric cot Laplacian of eq. 8 is only "
-                          "2.4% pointwise consistent on this mesh (docs/DESIGN.md, 'QE accuracy')")
 def case_square_n5_matches_analytic_qe():
     check_square_eigenvalue(5)
 
 
-@harness.expected_failure("shape error 2.0% > 1%: the barycentric cot Laplacian of eq. 8 is only "
-                          "2.4% pointwise consistent on this mesh (docs/DESIGN.md, 'QE accuracy')")
+@harness.expected_failure("shape error 1.44% > 1%: the quartic curve fits still miss d2f/dn2 by "
+                          "~1% at k h = 0.32 (docs/DESIGN.md, 'QE accuracy')")
 def case_square_n6_matches_analytic_qe():
     check_square_eigenvalue(6)
 

@@ -40,7 +40,7 @@ Operators build_operators(const OperatorInput& in, const OperatorOptions& o, Pha
   const int n = static_cast<int>(in.V.rows());
   Operators out;
   if (timer) timer->start("cotangent Laplacian");
-  out.cot = cotangent_laplacian(in.V, in.F);
+  out.cot = cotangent_laplacian(in.V, in.F, o.mass);
   out.mass = density_mass(out.cot, in.r);
   out.L = density_laplacian(out.cot, in.r);
 

@@ -16,6 +16,10 @@ namespace specquad::operators {
 
 /// Options of build-operators; each field is a flag and a manifest parameter.
 struct OperatorOptions {
+  /// Lumped areas of L_r = diag(r A)^-1 W. --mass voronoi|barycentric. Voronoi by default: on
+  /// the longest-edge-bisection meshes prep-features makes, the barycentric lumping of eq. 8 leaves
+  /// a 31% pointwise residual on the exact square QE (Voronoi 7.7%; docs/DESIGN.md).
+  MassLumping mass = MassLumping::Voronoi;
   StencilOptions stencil;
   ConstraintOptions constraints;
 };

@@ -15,7 +15,7 @@ struct CotanLaplacian {
   /// #V x #V symmetric: W(i,j) = (cot a_ij + cot b_ij)/2 for an edge ij, W(i,i) = -sum_j W(i,j).
   /// Negative semi-definite; constants are in its null space.
   SparseMatrix W;
-  Eigen::VectorXd vertex_area;  ///< #V: A_i / 3, A_i the area of the triangles around i
+  Eigen::VectorXd vertex_area;  ///< #V: the lumped area of each vertex (see MassLumping)
   int n_clamped = 0;            ///< cotangents clamped to +-kMaxCotangent (needle triangles)
 };
 
@@ -23,8 +23,14 @@ struct CotanLaplacian {
 /// needle triangle cannot produce Inf or NaN.
 inline constexpr double kMaxCotangent = 1e4;
 
+/// How a vertex's area is lumped. Barycentric is eq. 8 literally (A_i / 3); Voronoi is the mixed
+/// Voronoi area of Meyer et al. 2002 (the paper's own reference for the cot formula): a quarter or
+/// half of an obtuse triangle, the Voronoi share otherwise. Both sum to the surface's area.
+enum class MassLumping { Barycentric, Voronoi };
+
 /// W and the lumped areas of V (#V x 3), F (#F x 3). Vertices in no face get area 0.
-CotanLaplacian cotangent_laplacian(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F);
+CotanLaplacian cotangent_laplacian(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                                   MassLumping lumping = MassLumping::Barycentric);
 
 /// Density-weighted lumped mass m_i = r_i A_i / 3 (#V).
 Eigen::VectorXd density_mass(const CotanLaplacian& cot, const Eigen::VectorXd& r);
