@@ -48,7 +48,8 @@ CotanLaplacian cotangent_laplacian(const Eigen::MatrixXd& V, const Eigen::Matrix
     const Eigen::Vector3d x[3] = {V.row(idx[0]), V.row(idx[1]), V.row(idx[2])};
     const double area = 0.5 * (x[1] - x[0]).cross(x[2] - x[0]).norm();
     double cot[3];
-    for (int k = 0; k < 3; ++k) cot[k] = clamped_cot(x[k], x[(k + 1) % 3], x[(k + 2) % 3], out.n_clamped);
+    for (int k = 0; k < 3; ++k)
+      cot[k] = clamped_cot(x[k], x[(k + 1) % 3], x[(k + 2) % 3], out.n_clamped);
     for (int k = 0; k < 3; ++k) {
       out.vertex_area(idx[k]) += lumped_share(x, cot, area, k, lumping);
       // The angle at corner k is opposite the edge (k+1, k+2).
