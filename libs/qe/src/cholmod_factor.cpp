@@ -59,24 +59,32 @@ namespace {
 
 using RowMajorMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, std::int64_t>;
 
-/// A read-only CHOLMOD view of A's upper triangle (stype = 1); A must be compressed.
-cholmod_sparse view_upper(const CscMatrix& A) {
+/// A read-only CHOLMOD view of compressed column arrays (nrow x ncol, 64-bit indices, sorted).
+cholmod_sparse view_columns(Eigen::Index nrow, Eigen::Index ncol, Eigen::Index nnz,
+                            const std::int64_t* p, const std::int64_t* i, const double* x,
+                            int stype) {
   cholmod_sparse s{};
-  s.nrow = static_cast<std::size_t>(A.rows());
-  s.ncol = static_cast<std::size_t>(A.cols());
-  s.nzmax = static_cast<std::size_t>(A.nonZeros());
-  s.p = const_cast<std::int64_t*>(A.outerIndexPtr());
-  s.i = const_cast<std::int64_t*>(A.innerIndexPtr());
+  s.nrow = static_cast<std::size_t>(nrow);
+  s.ncol = static_cast<std::size_t>(ncol);
+  s.nzmax = static_cast<std::size_t>(nnz);
+  s.p = const_cast<std::int64_t*>(p);
+  s.i = const_cast<std::int64_t*>(i);
   s.nz = nullptr;
-  s.x = const_cast<double*>(A.valuePtr());
+  s.x = const_cast<double*>(x);
   s.z = nullptr;
-  s.stype = 1;
+  s.stype = stype;
   s.itype = CHOLMOD_LONG;
   s.xtype = CHOLMOD_REAL;
   s.dtype = CHOLMOD_DOUBLE;
   s.sorted = 1;
   s.packed = 1;
   return s;
+}
+
+/// A read-only CHOLMOD view of A's upper triangle (stype = 1); A must be compressed.
+cholmod_sparse view_upper(const CscMatrix& A) {
+  return view_columns(A.rows(), A.cols(), A.nonZeros(), A.outerIndexPtr(), A.innerIndexPtr(),
+                      A.valuePtr(), 1);
 }
 
 /// A CHOLMOD view of a column-major block with leading dimension `stride`.
@@ -114,22 +122,8 @@ std::string status_text(int status) {
 /// A read-only CHOLMOD view of G^T (n x #rows, unsymmetric) from G's CSR arrays; CHOLMOD then
 /// factors G^T (G^T)^T = G^T G.
 cholmod_sparse view_transpose(const RowMajorMatrix& G) {
-  cholmod_sparse s{};
-  s.nrow = static_cast<std::size_t>(G.cols());
-  s.ncol = static_cast<std::size_t>(G.rows());
-  s.nzmax = static_cast<std::size_t>(G.nonZeros());
-  s.p = const_cast<std::int64_t*>(G.outerIndexPtr());
-  s.i = const_cast<std::int64_t*>(G.innerIndexPtr());
-  s.nz = nullptr;
-  s.x = const_cast<double*>(G.valuePtr());
-  s.z = nullptr;
-  s.stype = 0;
-  s.itype = CHOLMOD_LONG;
-  s.xtype = CHOLMOD_REAL;
-  s.dtype = CHOLMOD_DOUBLE;
-  s.sorted = 1;
-  s.packed = 1;
-  return s;
+  return view_columns(G.cols(), G.rows(), G.nonZeros(), G.outerIndexPtr(), G.innerIndexPtr(),
+                      G.valuePtr(), 0);
 }
 
 /// A compressed copy if `A` is not compressed, else `A` itself (through `storage`).
