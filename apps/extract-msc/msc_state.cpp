@@ -121,6 +121,8 @@ void write_msc_state(const MscInput& in, const MorseSmaleComplex& msc, store::St
   std::vector<std::int32_t> fmax(msc.face_maximum.begin(), msc.face_maximum.end());
   state.write_array("vertex_minimum", store::vector_to_npy(vmin));
   state.write_array("face_maximum", store::vector_to_npy(fmax));
+  std::vector<std::int32_t> sector(msc.sector_cell.begin(), msc.sector_cell.end());
+  state.write_array("sector_cell", store::vector_to_npy(sector));
   state.write_array("f", store::matrix_to_npy<double>(in.f));
   fill_metrics(m, msc, state.metrics());
 }

@@ -183,6 +183,7 @@ void build_cells(const MeshComplex& c, const DiscreteGradient& g, MorseSmaleComp
     }
   }
   classify(msc, turns);
+  msc.sector_cell = cell_of;
 }
 
 }  // namespace specquad::msc::detail

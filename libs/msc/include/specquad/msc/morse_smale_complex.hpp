@@ -68,6 +68,10 @@ struct MorseSmaleComplex {
   std::vector<Cell> cells;
   std::vector<int> vertex_minimum;  ///< #V: node id of the minimum each vertex flows down to
   std::vector<int> face_maximum;    ///< #F: node id of the maximum each face flows up to
+  /// 6 #F: the cell of each small triangle of the barycentric subdivision; small triangle
+  /// 6t + 2k + j of face t lies at corner F(t, k) (j = 0) or F(t, k+1) (j = 1) of edge slot k
+  /// (the edge from F(t,k) to F(t,k+1)), with that edge's midpoint and t's barycentre.
+  std::vector<int> sector_cell;
   int n_pairs_cancelled = 0;
   int n_cells_repaired = 0;  ///< degenerate cells removed by cancelling an enclosed extremum
   double persistence_threshold = 0.0;  ///< absolute, in units of f
