@@ -50,6 +50,8 @@ void write_arcs(const MscInput& in, const MorseSmaleComplex& msc, store::StateWr
   state.write_array("arc_descending", store::vector_to_npy(descending));
   state.write_array("arc_offsets", store::vector_to_npy(p.offsets));
   state.write_array("arc_points", store::matrix_to_npy<double>(p.points));
+  std::vector<std::int32_t> ids(p.point_ids.begin(), p.point_ids.end());
+  state.write_array("arc_point_ids", store::vector_to_npy(ids));
 }
 
 void write_cells(const MorseSmaleComplex& msc, store::StateWriter& state) {

@@ -64,13 +64,23 @@ ArcPolylines arc_polylines(const MeshComplex& c, const Eigen::MatrixXd& V,
   out.offsets.push_back(0);
   for (const Arc& arc : msc.arcs) {
     const int s = msc.nodes[arc.saddle].cell;
+    const int nv = c.n_vertices(), ne = c.n_edges();
     pts.push_back(midpoint(c, V, s));
+    out.point_ids.push_back(nv + s);
     if (arc.descending) {
-      for (int v : arc.cells) pts.emplace_back(V.row(v));
+      for (int v : arc.cells) {
+        pts.emplace_back(V.row(v));
+        out.point_ids.push_back(v);
+      }
     } else {
       for (std::size_t i = 0; i < arc.cells.size(); ++i) {
-        if (i > 0) pts.push_back(midpoint(c, V, shared_edge(c, arc.cells[i - 1], arc.cells[i])));
+        if (i > 0) {
+          const int e = shared_edge(c, arc.cells[i - 1], arc.cells[i]);
+          pts.push_back(midpoint(c, V, e));
+          out.point_ids.push_back(nv + e);
+        }
         pts.push_back(barycentre(c, V, arc.cells[i]));
+        out.point_ids.push_back(nv + ne + arc.cells[i]);
       }
     }
     out.offsets.push_back(static_cast<std::int64_t>(pts.size()));

@@ -26,6 +26,9 @@ NodeGeometry node_geometry(const MeshComplex& c, const Eigen::MatrixXd& V,
 struct ArcPolylines {
   std::vector<std::int64_t> offsets;
   Eigen::MatrixXd points;  ///< #points x 3
+  /// #points: each point as a point of the barycentric subdivision: a vertex v, an edge
+  /// midpoint #V + e, a face barycentre #V + #E + t.
+  std::vector<int> point_ids;
 };
 ArcPolylines arc_polylines(const MeshComplex& c, const Eigen::MatrixXd& V,
                            const MorseSmaleComplex& msc);

@@ -1,0 +1,128 @@
+// param-relax: msc state -> param state (each cell onto the unit square, relaxed into one
+// seamless parameterisation; relaxed node positions). See PIPELINE.md ("Stages") and
+// docs/DESIGN.md ("param-relax").
+
+#include <CLI/CLI.hpp>
+
+#include "specquad/core/log.hpp"
+#include "specquad/core/stage_main.hpp"
+#include "specquad/param/relax_parameterisation.hpp"
+
+using namespace specquad;
+
+namespace {
+
+struct Paths {
+  std::string in, out;
+};
+
+/// Mean length of the layout's arcs, as straight segments between their nodes.
+double mean_arc_chord(const param::LayoutContext& ctx) {
+  double sum = 0.0;
+  for (Eigen::Index a = 0; a < ctx.arc_nodes.rows(); ++a)
+    sum += (ctx.node_position.row(ctx.arc_nodes(a, 0)) - ctx.node_position.row(ctx.arc_nodes(a, 1)))
+               .norm();
+  return ctx.arc_nodes.rows() > 0 ? sum / static_cast<double>(ctx.arc_nodes.rows()) : 1.0;
+}
+
+void write_arrays(const param::LayoutContext& ctx, const param::RelaxedParameterisation& r,
+                  store::StateWriter& state) {
+  const auto n_cells = static_cast<Eigen::Index>(ctx.patches.cells.size());
+  Eigen::MatrixXi nb(n_cells, 4), nb_side(n_cells, 4);
+  for (Eigen::Index c = 0; c < n_cells; ++c)
+    for (int k = 0; k < 4; ++k) {
+      nb(c, k) = ctx.patches.cells[c].neighbour[k].cell;
+      nb_side(c, k) = ctx.patches.cells[c].neighbour[k].side;
+    }
+  std::vector<std::int32_t> cell(r.param.cell.begin(), r.param.cell.end());
+  state.write_array("sector_cell", store::vector_to_npy(cell));
+  state.write_array("sector_uv", store::matrix_to_npy<double>(r.param.uv));
+  state.write_array("node_position", store::matrix_to_npy<double>(r.node_position));
+  state.write_array("node_face", store::matrix_to_npy<std::int32_t>(r.node_face));
+  state.write_array("node_bary", store::matrix_to_npy<double>(r.node_bary));
+  state.write_array("node_move", store::matrix_to_npy<double>(r.node_move));
+  state.write_array("cell_distortion", store::matrix_to_npy<double>(r.distortion_final));
+  state.write_array("cell_distortion_initial", store::matrix_to_npy<double>(r.distortion_initial));
+  state.write_array("cell_neighbour", store::matrix_to_npy<std::int32_t>(nb));
+  state.write_array("cell_neighbour_side", store::matrix_to_npy<std::int32_t>(nb_side));
+}
+
+void fill_metrics(const param::LayoutContext& ctx, const param::RelaxedParameterisation& r,
+                  bool relax, store::Json& m) {
+  const double chord = mean_arc_chord(ctx);
+  m["n_cells"] = ctx.patches.cells.size();
+  m["n_nodes"] = ctx.node_type.size();
+  m["iterations"] = relax ? 1 : 0;
+  m["n_tails_unzipped"] = ctx.n_tails_unzipped;
+  m["n_unknowns"] = r.relaxation.n_unknowns;
+  m["n_points_fixed"] = r.relaxation.n_points_fixed;
+  m["n_singular_points"] = r.relaxation.n_singular_points;
+  m["n_points_on_curves"] = r.relaxation.n_points_on_curves;
+  m["energy_initial"] = r.relaxation.energy_initial;
+  m["energy_final"] = r.relaxation.energy_final;
+  m["max_node_move"] = r.node_move.size() ? r.node_move.maxCoeff() : 0.0;
+  m["mean_node_move"] = r.node_move.size() ? r.node_move.mean() : 0.0;
+  m["max_node_move_fraction_of_arc"] = (r.node_move.size() ? r.node_move.maxCoeff() : 0.0) / chord;
+  m["mean_arc_chord"] = chord;
+  m["distortion_mean_initial"] = r.distortion_initial.size() ? r.distortion_initial.mean() : 1.0;
+  m["distortion_max_initial"] = r.distortion_initial.size() ? r.distortion_initial.maxCoeff() : 1.0;
+  m["distortion_mean"] = r.distortion_final.size() ? r.distortion_final.mean() : 1.0;
+  m["distortion_max"] = r.distortion_final.size() ? r.distortion_final.maxCoeff() : 1.0;
+  m["n_flipped_triangles_initial"] = r.n_flipped_initial;
+  m["n_flipped_triangles"] = r.n_flipped_final;
+  m["solve_seconds"] = r.relaxation.solve_seconds;
+}
+
+void print_summary(const store::Json& m) {
+  log_info("param-relax: " + std::to_string(m["n_cells"].get<int>()) + " cells; distortion mean " +
+           std::to_string(m["distortion_mean_initial"].get<double>()) + " -> " +
+           std::to_string(m["distortion_mean"].get<double>()) + ", max " +
+           std::to_string(m["distortion_max_initial"].get<double>()) + " -> " +
+           std::to_string(m["distortion_max"].get<double>()) + "; largest node move " +
+           std::to_string(m["max_node_move_fraction_of_arc"].get<double>()) +
+           " of the mean arc; " + std::to_string(m["n_flipped_triangles"].get<int>()) +
+           " flipped small triangles");
+}
+
+void run(const Paths& p, const param::RelaxOptions& o, const std::string& command) {
+  PhaseTimer timer("param-relax");
+  timer.start("read states");
+  const store::StateReader msc(p.in);
+  timer.start("cell patches");
+  const param::LayoutContext ctx = param::read_layout_context(msc);
+  timer.start("parameterise and relax");
+  const param::RelaxedParameterisation r = param::relax_parameterisation(ctx, o);
+
+  store::StateWriter state(p.out, "param-relax");
+  state.timer() = timer;
+  state.timer().start("write state");
+  state.set_command(command);
+  state.parameters() = store::Json{{"relax", o.relax}};
+  state.add_input_state("msc", msc);
+  write_arrays(ctx, r, state);
+  fill_metrics(ctx, r, o.relax, state.metrics());
+  state.timer().stop();
+  print_summary(state.metrics());
+  state.commit();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "param-relax: parameterises every Morse-Smale cell onto the unit square (corners at its "
+      "nodes, sides by arc length, interior harmonic with cotangent weights), then relaxes "
+      "nodes and arcs by minimising the Dirichlet energy of the seamless parameterisation the "
+      "cells' transition maps glue together: corners and singular nodes stay, boundary and "
+      "feature nodes slide along their curves. Reads an msc state; writes a param state.",
+      "param-relax"};
+  Paths paths;
+  param::RelaxOptions options;
+  app.add_option("--in", paths.in, "Input msc state (extract-msc)")->required();
+  app.add_option("--out", paths.out, "Output param state directory (written atomically)")
+      ->required();
+  app.add_flag("--relax,!--no-relax", options.relax,
+               "Relax nodes and arcs (default on); --no-relax keeps the per-cell maps");
+  add_common_options(app);
+  return stage_main(app, argc, argv, [&] { run(paths, options, command_line(argc, argv)); });
+}

@@ -1,0 +1,135 @@
+#include "specquad/param/merged_arcs.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+
+namespace specquad::param {
+namespace {
+
+/// Small triangles at each subdivision point, CSR.
+struct PointTriangles {
+  std::vector<int> offsets, triangles;
+  template <class F>
+  void for_each(int x, F&& f) const {
+    for (int i = offsets[x]; i < offsets[x + 1]; ++i) f(triangles[i]);
+  }
+};
+
+PointTriangles point_triangles(const BarycentricSubdivision& bs) {
+  PointTriangles pt{std::vector<int>(bs.n_points() + 1, 0), {}};
+  for (int s = 0; s < bs.n_triangles(); ++s)
+    for (int i = 0; i < 3; ++i) ++pt.offsets[bs.T(s, i) + 1];
+  for (int x = 0; x < bs.n_points(); ++x) pt.offsets[x + 1] += pt.offsets[x];
+  pt.triangles.resize(pt.offsets.back());
+  std::vector<int> fill(pt.offsets.begin(), pt.offsets.end() - 1);
+  for (int s = 0; s < bs.n_triangles(); ++s)
+    for (int i = 0; i < 3; ++i) pt.triangles[fill[bs.T(s, i)]++] = s;
+  return pt;
+}
+
+bool touches(const PointTriangles& pt, const std::vector<int>& cell, int x, int c) {
+  bool found = false;
+  pt.for_each(x, [&](int s) { found = found || cell[s] == c; });
+  return found;
+}
+
+bool has_corner(const BarycentricSubdivision& bs, int s, int x) {
+  return bs.T(s, 0) == x || bs.T(s, 1) == x || bs.T(s, 2) == x;
+}
+
+/// The common end of two paths that both end at the same point: [w, ..., end].
+std::vector<int> common_tail(const std::vector<int>& a, const std::vector<int>& b) {
+  std::vector<int> tail;
+  auto ia = a.rbegin(), ib = b.rbegin();
+  while (ia != a.rend() && ib != b.rend() && *ia == *ib) tail.push_back(*ia++), ++ib;
+  std::reverse(tail.begin(), tail.end());
+  return tail;
+}
+
+/// The donor's small triangles along its side of the tail: all of them at the tail's points
+/// before its end, and at the end (the node) the one on the tail's last edge.
+std::vector<int> strip_of(const BarycentricSubdivision& bs, const PointTriangles& pt,
+                          const std::vector<int>& tail, int donor, const std::vector<int>& cell) {
+  std::vector<int> strip;
+  for (std::size_t i = 0; i + 1 < tail.size(); ++i)
+    pt.for_each(tail[i], [&](int s) {
+      if (cell[s] == donor) strip.push_back(s);
+    });
+  const int last = tail.back(), before = tail[tail.size() - 2];
+  pt.for_each(last, [&](int s) {
+    if (cell[s] == donor && has_corner(bs, s, before)) strip.push_back(s);
+  });
+  return strip;
+}
+
+/// Small triangles of `donor` at x that are not in `strip`.
+int kept_at(const PointTriangles& pt, const std::vector<int>& cell, int x, int donor,
+            const std::vector<int>& strip) {
+  int kept = 0;
+  pt.for_each(x, [&](int s) {
+    kept += cell[s] == donor && std::find(strip.begin(), strip.end(), s) == strip.end();
+  });
+  return kept;
+}
+
+/// Gives cell c the small triangles along one side of the tail, taken from whichever cell on
+/// either side of it keeps most of its own triangles at the node.
+bool unzip(const BarycentricSubdivision& bs, const PointTriangles& pt,
+           const std::vector<int>& tail, int c, std::vector<int>& cell) {
+  if (tail.size() < 2) return false;
+  std::vector<int> candidates;
+  pt.for_each(tail.front(), [&](int s) {
+    if (cell[s] != c && std::find(candidates.begin(), candidates.end(), cell[s]) == candidates.end())
+      candidates.push_back(cell[s]);
+  });
+  int best_kept = 0;
+  std::vector<int> best;
+  for (int donor : candidates) {
+    std::vector<int> strip = strip_of(bs, pt, tail, donor, cell);
+    const int kept = kept_at(pt, cell, tail.back(), donor, strip);
+    if (!strip.empty() && kept > best_kept) best_kept = kept, best = std::move(strip);
+  }
+  for (int s : best) cell[s] = c;
+  return !best.empty();
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> arc_paths(const mesh::EdgeTopology& topo, int n_vertices,
+                                        const std::vector<std::int64_t>& offsets,
+                                        const std::vector<int>& point_ids) {
+  std::vector<std::vector<int>> paths;
+  for (std::size_t a = 0; a + 1 < offsets.size(); ++a) {
+    std::vector<int> p;
+    for (std::int64_t i = offsets[a]; i < offsets[a + 1]; ++i) {
+      const int x = point_ids[i];
+      // Two consecutive mesh vertices: a descending arc's edge; insert its midpoint.
+      if (!p.empty() && p.back() < n_vertices && x < n_vertices)
+        p.push_back(n_vertices + topo.find(p.back(), x));
+      p.push_back(x);
+    }
+    paths.push_back(std::move(p));
+  }
+  return paths;
+}
+
+int unzip_merged_arcs(const BarycentricSubdivision& bs, const Eigen::MatrixXi& cell_arcs,
+                      const std::vector<std::vector<int>>& paths, QuadLayout& layout) {
+  const PointTriangles pt = point_triangles(bs);
+  int unzipped = 0;
+  for (Eigen::Index c = 0; c < layout.cell_nodes.rows(); ++c)
+    for (int k = 0; k < 4; ++k) {
+      const int x = layout.node_point[layout.cell_nodes(c, k)];
+      if (touches(pt, layout.sector_cell, x, static_cast<int>(c))) continue;
+      const int a_prev = cell_arcs(c, (k + 3) % 4), a_next = cell_arcs(c, k);
+      if (a_prev < 0 || a_next < 0) continue;
+      const std::vector<int>& p = paths[a_prev];
+      const std::vector<int>& q = paths[a_next];
+      if (p.empty() || q.empty() || p.back() != x || q.back() != x) continue;
+      unzipped += unzip(bs, pt, common_tail(p, q), static_cast<int>(c), layout.sector_cell);
+    }
+  return unzipped;
+}
+
+}  // namespace specquad::param

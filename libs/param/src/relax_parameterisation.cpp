@@ -1,0 +1,135 @@
+#include "specquad/param/relax_parameterisation.hpp"
+
+#include "specquad/core/errors.hpp"
+#include "specquad/param/merged_arcs.hpp"
+#include "specquad/param/square_map.hpp"
+
+namespace specquad::param {
+namespace {
+
+Eigen::MatrixXi int_matrix(const store::StateReader& s, const std::string& name,
+                           Eigen::Index cols) {
+  const store::NpyArray a = s.read_array(name);
+  if (a.size() == 0) return Eigen::MatrixXi(0, cols);
+  return store::npy_to_matrix<std::int32_t>(a);
+}
+
+Eigen::VectorXi int_vector(const store::StateReader& s, const std::string& name) {
+  return int_matrix(s, name, 1).reshaped();
+}
+
+/// For each node, one (cell, corner) where it sits.
+std::vector<std::pair<int, int>> node_corners(const LayoutContext& ctx) {
+  std::vector<std::pair<int, int>> at(ctx.node_type.size(), {-1, -1});
+  for (Eigen::Index c = 0; c < ctx.layout.cell_nodes.rows(); ++c)
+    for (int k = 0; k < 4; ++k)
+      if (at[ctx.layout.cell_nodes(c, k)].first < 0)
+        at[ctx.layout.cell_nodes(c, k)] = {static_cast<int>(c), k};
+  return at;
+}
+
+}  // namespace
+
+LayoutContext read_layout_context(const store::StateReader& msc) {
+  if (msc.stage() != "extract-msc")
+    throw InvalidInput(msc.dir().string() + ": is a " + msc.stage() +
+                       " state, expected extract-msc");
+  const auto prep = msc.find_upstream("prep-features");
+  if (!prep) throw InvalidInput(msc.dir().string() + ": no prep-features state upstream of it");
+  LayoutContext ctx;
+  ctx.V = store::npy_to_matrix<double>(prep->read_array("V"));
+  ctx.F = int_matrix(*prep, "F", 3);
+  ctx.topo = mesh::edge_topology(ctx.F, static_cast<int>(ctx.V.rows()));
+  ctx.curve_edge.assign(ctx.topo.E.rows(), 0);
+  const Eigen::MatrixXi ce = int_matrix(*prep, "curve_edges", 2);
+  for (Eigen::Index i = 0; i < ce.rows(); ++i) {
+    const int e = ctx.topo.find(ce(i, 0), ce(i, 1));
+    if (e < 0) throw InvalidInput("prep state: curve edge " + std::to_string(i) + " is not an edge");
+    ctx.curve_edge[e] = 1;
+  }
+  ctx.corner.assign(ctx.V.rows(), 0);
+  for (int v : int_vector(*prep, "corners")) ctx.corner[v] = 1;
+  const store::NpyArray type = msc.read_array("node_type");
+  ctx.node_type.resize(type.size());
+  for (std::int64_t i = 0; i < type.size(); ++i) ctx.node_type(i) = type.as<std::uint8_t>()[i];
+  ctx.node_cell = int_vector(msc, "node_cell");
+  ctx.node_curve = int_vector(msc, "node_curve");
+  ctx.node_position = store::npy_to_matrix<double>(msc.read_array("node_position"));
+  ctx.cell_arcs = int_matrix(msc, "cell_arcs", 4);
+  ctx.arc_nodes = int_matrix(msc, "arc_nodes", 2);
+  ctx.bs = barycentric_subdivision(ctx.V, ctx.F, ctx.topo);
+  ctx.layout.cell_nodes = int_matrix(msc, "cell_nodes", 4);
+  for (Eigen::Index n = 0; n < ctx.node_type.size(); ++n)
+    ctx.layout.node_point.push_back(node_point(ctx.bs, ctx.node_type(n), ctx.node_cell(n)));
+  const Eigen::VectorXi sector = int_vector(msc, "sector_cell");
+  ctx.layout.sector_cell.assign(sector.data(), sector.data() + sector.size());
+  const store::NpyArray kind = msc.read_array("cell_kind");
+  for (std::int64_t c = 0; c < kind.size(); ++c)
+    if (kind.as<std::uint8_t>()[c] != 0)
+      throw InvalidInput("param-relax: cell " + std::to_string(c) +
+                         " of the msc state is not a quad; param-relax needs a pure-quad layout "
+                         "(rerun extract-msc with --repair or a larger --persistence)");
+  const store::NpyArray offsets = msc.read_array("arc_offsets");
+  const Eigen::VectorXi ids = int_vector(msc, "arc_point_ids");
+  const std::vector<std::int64_t> off(offsets.as<std::int64_t>(),
+                                      offsets.as<std::int64_t>() + offsets.size());
+  const auto paths = arc_paths(ctx.topo, static_cast<int>(ctx.V.rows()), off,
+                               std::vector<int>(ids.data(), ids.data() + ids.size()));
+  ctx.n_tails_unzipped = unzip_merged_arcs(ctx.bs, ctx.cell_arcs, paths, ctx.layout);
+  ctx.patches = cell_patches(ctx.bs, ctx.layout);
+  return ctx;
+}
+
+ParamLocator::Hit locate_node(const ParamLocator& locator, const LayoutContext& ctx, int node) {
+  for (Eigen::Index c = 0; c < ctx.layout.cell_nodes.rows(); ++c)
+    for (int k = 0; k < 4; ++k)
+      if (ctx.layout.cell_nodes(c, k) == node)
+        return locator.locate(static_cast<int>(c), square_corner(k));
+  return {};
+}
+
+RelaxedParameterisation relax_parameterisation(const LayoutContext& ctx, const RelaxOptions& o) {
+  RelaxedParameterisation out;
+  const Eigen::MatrixXd w = harmonic_weights(ctx.bs);
+  const CornerUV initial = cell_parameterisation(ctx.bs, ctx.patches, w);
+  const int n_cells = static_cast<int>(ctx.patches.cells.size());
+  const Distortion d0 =
+      parametric_distortion(ctx.bs, CellParameterisation{ctx.layout.sector_cell, initial}, n_cells);
+  out.distortion_initial = d0.per_cell;
+  out.n_flipped_initial = d0.n_flipped;
+
+  RelaxationInput in{&ctx.bs, &ctx.patches, &w, &initial, ctx.curve_edge, {}};
+  for (Eigen::Index n = 0; n < ctx.node_type.size(); ++n)
+    if (ctx.node_type(n) == 0 && ctx.corner[ctx.node_cell(n)])
+      in.fixed_points.push_back(ctx.layout.node_point[n]);
+  if (o.relax) {
+    out.relaxation = seamless_relaxation(in);
+  } else {
+    out.relaxation.uv = initial;
+    out.relaxation.energy_initial = out.relaxation.energy_final = dirichlet_energy(ctx.bs, w, initial);
+  }
+  out.param = relabel(ctx.patches, ctx.layout.sector_cell, out.relaxation.uv);
+  const Distortion d1 = parametric_distortion(ctx.bs, out.param, n_cells);
+  out.distortion_final = d1.per_cell;
+  out.n_flipped_final = d1.n_flipped;
+
+  const ParamLocator locator(ctx.bs, ctx.patches, out.param);
+  const auto n_nodes = ctx.node_type.size();
+  out.node_position.resize(n_nodes, 3);
+  out.node_face.resize(n_nodes);
+  out.node_bary.resize(n_nodes, 3);
+  out.node_move.resize(n_nodes);
+  for (Eigen::Index n = 0; n < n_nodes; ++n) {
+    const ParamLocator::Hit h = locate_node(locator, ctx, static_cast<int>(n));
+    if (h.triangle < 0) throw SolverError("param-relax: node " + std::to_string(n) + " lies in no cell");
+    out.node_position.row(n) = locator.position(h).transpose();
+    out.node_face(n) = h.triangle / 6;
+    out.node_bary.row(n) =
+        ctx.bs.face_coordinates(h.triangle, h.weights.cwiseMax(0.0) / h.weights.cwiseMax(0.0).sum())
+            .transpose();
+    out.node_move(n) = (out.node_position.row(n) - ctx.node_position.row(n)).norm();
+  }
+  return out;
+}
+
+}  // namespace specquad::param
