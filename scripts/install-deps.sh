@@ -17,6 +17,7 @@ packages=(
   libspectra-dev           # shift-invert eigen solver
   libpng-dev               # pictures
   libssl-dev               # SHA-256 (libcrypto)
+  gmsh                     # loads the exported .msh in the tests
   python3 python3-jsonschema  # manifest validation in the tests
 )
 

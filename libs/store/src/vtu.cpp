@@ -157,9 +157,9 @@ void write_points_and_cells(std::ostream& out, const Eigen::MatrixXd& V, const E
 
 }  // namespace
 
-void write_vtu(const std::filesystem::path& file, const Eigen::MatrixXd& V,
-               const Eigen::MatrixXi& F, const std::vector<VtuField>& point_fields,
-               const std::vector<VtuField>& cell_fields) {
+std::string vtu_text(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                     const std::vector<VtuField>& point_fields,
+                     const std::vector<VtuField>& cell_fields) {
   check_mesh(V, F);
   std::ostringstream out;
   out << "<?xml version=\"1.0\"?>\n"
@@ -174,10 +174,15 @@ void write_vtu(const std::filesystem::path& file, const Eigen::MatrixXd& V,
   out << "      </CellData>\n";
   write_points_and_cells(out, V, F);
   out << "    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+  return out.str();
+}
 
+void write_vtu(const std::filesystem::path& file, const Eigen::MatrixXd& V,
+               const Eigen::MatrixXi& F, const std::vector<VtuField>& point_fields,
+               const std::vector<VtuField>& cell_fields) {
+  const std::string text = vtu_text(V, F, point_fields, cell_fields);
   std::ofstream file_out(file, std::ios::binary | std::ios::trunc);
   if (!file_out) throw IoError(file.string() + ": cannot open for writing");
-  const std::string text = out.str();
   file_out.write(text.data(), static_cast<std::streamsize>(text.size()));
   file_out.close();
   if (!file_out) throw IoError(file.string() + ": write failed");

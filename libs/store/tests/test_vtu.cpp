@@ -114,3 +114,16 @@ TEST_CASE("vtu rejects fields of the wrong length and bad faces", "[vtu]") {
   five << 0, 1, 2, 0, 1;
   CHECK_THROWS_AS(write_vtu(dir / "c.vtu", V, five, {}, {}), InvalidInput);
 }
+
+TEST_CASE("vtu_text is the bytes write_vtu writes", "[vtu]") {
+  testing::ScratchDir dir("vtu-text");
+  Eigen::MatrixXd V(3, 3);
+  V << 0, 0, 0, 0.1, 0, 0, 0, 1, 1e-300;
+  Eigen::MatrixXi F(1, 3);
+  F << 0, 1, 2;
+  const std::vector<VtuField> cells = {{"id", vector_to_npy(std::vector<std::int32_t>{3})}};
+  write_vtu(dir / "t.vtu", V, F, {}, cells);
+  const std::string text = vtu_text(V, F, {}, cells);
+  CHECK(text == read_text(dir / "t.vtu"));
+  CHECK(text == vtu_text(V, F, {}, cells));
+}

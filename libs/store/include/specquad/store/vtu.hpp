@@ -19,9 +19,16 @@ struct VtuField {
   NpyArray values;
 };
 
+/// The .vtu text of V (#V x 3) and F (#F x 3 triangles, #F x 4 quads, #F x 2 lines or #F x 1
+/// points) with the given point and cell fields; deterministic (same input, same bytes). Throws
+/// InvalidInput if a field's first dimension does not match or an index of F is out of range.
+std::string vtu_text(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                     const std::vector<VtuField>& point_fields,
+                     const std::vector<VtuField>& cell_fields);
+
 /// Writes V (#V x 3) and F (#F x 3 triangles, #F x 4 quads, #F x 2 lines or #F x 1 points) to
-/// `file` with the given point and cell fields. Throws InvalidInput if a field's first dimension
-/// does not match, IoError if the file cannot be written.
+/// `file` with the given point and cell fields (the bytes of vtu_text). Throws InvalidInput if a
+/// field's first dimension does not match, IoError if the file cannot be written.
 void write_vtu(const std::filesystem::path& file, const Eigen::MatrixXd& V,
                const Eigen::MatrixXi& F, const std::vector<VtuField>& point_fields,
                const std::vector<VtuField>& cell_fields);
