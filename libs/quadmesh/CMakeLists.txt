@@ -1,7 +1,14 @@
 # The final quad mesh as a value (QuadMesh) and as a state's arrays; shared by subdivide, the
 # exporters and mesh-report.
 add_library(specquad_quadmesh
-  src/quad_mesh.cpp)
+  src/quad_mesh.cpp
+  src/number_text.cpp
+  src/curve_groups.cpp
+  src/quad_obj.cpp
+  src/quad_ply.cpp
+  src/quad_vtu.cpp
+  src/quad_msh.cpp
+  src/quad_inp.cpp)
 target_include_directories(specquad_quadmesh PUBLIC include)
 target_link_libraries(specquad_quadmesh PUBLIC specquad_store specquad_core Eigen3::Eigen)
 specquad_add_lib_tests(quadmesh)
