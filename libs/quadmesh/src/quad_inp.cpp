@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "curve_groups.hpp"
+#include "export_check.hpp"
 #include "number_text.hpp"
 #include "specquad/quadmesh/quad_export.hpp"
 
@@ -49,7 +50,7 @@ void write_set(std::ostream& out, const std::string& keyword, std::vector<int> i
 }
 
 void write_nodes_and_elements(std::ostream& out, const QuadMesh& mesh) {
-  out << "*NODE\n";
+  if (mesh.V.rows() > 0) out << "*NODE\n";
   for (Eigen::Index v = 0; v < mesh.V.rows(); ++v)
     out << v + 1 << ", " << detail::g17(mesh.V(v, 0)) << ", " << detail::g17(mesh.V(v, 1)) << ", "
         << detail::g17(mesh.V(v, 2)) << '\n';
@@ -77,7 +78,7 @@ void write_curve_sets(std::ostream& out, const QuadMesh& mesh) {
 }  // namespace
 
 std::string quad_inp(const QuadMesh& mesh) {
-  validate(mesh);
+  detail::validate_for_export(mesh);
   std::ostringstream out;
   out << "*HEADING\nspecquad quad mesh: " << mesh.V.rows() << " vertices, " << mesh.Q.rows()
       << " quads\n";

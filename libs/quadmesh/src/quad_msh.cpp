@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "curve_groups.hpp"
+#include "export_check.hpp"
 #include "number_text.hpp"
 #include "specquad/quadmesh/quad_export.hpp"
 
@@ -69,7 +70,9 @@ void write_physical_names(std::ostream& out, const Model& m) {
   out << "2 1 \"surface\"\n$EndPhysicalNames\n";
 }
 
-/// The curve's end points that are corners, as signed point tags (+ start, - end).
+/// The curve's end points that are corners as signed point tags: the start (a corner that only
+/// begins an edge of the curve) first and positive, then the end, negative. Gmsh takes the first
+/// as the curve's begin point and the second as its end point.
 std::vector<int> bounding_points(const Model& m, const CurveGroup& g) {
   std::map<int, int> degree, starts;
   for (const int e : g.edges) {
@@ -77,14 +80,18 @@ std::vector<int> bounding_points(const Model& m, const CurveGroup& g) {
     ++degree[m.mesh.curve_edges(e, 1)];
     ++starts[m.mesh.curve_edges(e, 0)];
   }
-  std::vector<int> tags;
+  std::vector<int> begin, end;
   for (std::size_t c = 0; c < m.corners.size(); ++c) {
     const auto d = degree.find(m.corners[c]);
     if (d == degree.end() || d->second != 1) continue;
     const int tag = static_cast<int>(c) + 1;
-    tags.push_back(starts.count(m.corners[c]) > 0 ? tag : -tag);
+    if (starts.count(m.corners[c]) > 0)
+      begin.push_back(tag);
+    else
+      end.push_back(-tag);
   }
-  return tags;
+  begin.insert(begin.end(), end.begin(), end.end());
+  return begin;
 }
 
 void write_entities(std::ostream& out, const Model& m) {
@@ -153,7 +160,7 @@ void write_elements(std::ostream& out, const Model& m) {
 }  // namespace
 
 std::string quad_msh(const QuadMesh& mesh) {
-  validate(mesh);
+  detail::validate_for_export(mesh);
   const Model m{mesh, detail::curve_groups(mesh), detail::sorted_corners(mesh)};
   std::ostringstream out;
   out << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";

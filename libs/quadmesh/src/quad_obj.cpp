@@ -2,13 +2,14 @@
 
 #include <sstream>
 
+#include "export_check.hpp"
 #include "number_text.hpp"
 #include "specquad/quadmesh/quad_export.hpp"
 
 namespace specquad::quadmesh {
 
 std::string quad_obj(const QuadMesh& mesh) {
-  validate(mesh);
+  detail::validate_for_export(mesh);
   std::ostringstream out;
   out << "# specquad quad mesh: " << mesh.V.rows() << " vertices, " << mesh.Q.rows() << " quads\n";
   for (Eigen::Index v = 0; v < mesh.V.rows(); ++v)

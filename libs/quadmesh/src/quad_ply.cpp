@@ -2,13 +2,14 @@
 
 #include <sstream>
 
+#include "export_check.hpp"
 #include "number_text.hpp"
 #include "specquad/quadmesh/quad_export.hpp"
 
 namespace specquad::quadmesh {
 
 std::string quad_ply(const QuadMesh& mesh) {
-  validate(mesh);
+  detail::validate_for_export(mesh);
   std::ostringstream out;
   out << "ply\nformat ascii 1.0\ncomment specquad quad mesh\n"
       << "element vertex " << mesh.V.rows() << '\n'

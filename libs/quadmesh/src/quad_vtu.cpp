@@ -1,12 +1,13 @@
 // VTK XML UnstructuredGrid output of the quad mesh, through the store's VTU writer.
 
+#include "export_check.hpp"
 #include "specquad/quadmesh/quad_export.hpp"
 #include "specquad/store/vtu.hpp"
 
 namespace specquad::quadmesh {
 
 std::string quad_vtu(const QuadMesh& mesh) {
-  validate(mesh);
+  detail::validate_for_export(mesh);
   const Eigen::MatrixXi Q = mesh.Q.rows() > 0 ? mesh.Q : Eigen::MatrixXi(0, 4);
   std::vector<std::int32_t> curve(mesh.vertex_curve.data(),
                                   mesh.vertex_curve.data() + mesh.vertex_curve.size());

@@ -31,6 +31,7 @@ TEST_CASE("msh of a grid: format, physical names, entities", "[quadmesh][export]
   CHECK(entities[2] == "2 1 0 0 1 1");                                    // corner vertex 3
   CHECK(entities[4] == "4 1 1.3999999999999999 0.002 1 1");               // corner vertex 11
   CHECK(entities[6] == "2 1 0 0 1 1.3999999999999999 0.002 1 2 2 2 -4");  // right side
+  CHECK(entities[7] == "3 0 1.3999999999999999 0 1 1.3999999999999999 0.002 1 3 2 4 -3");  // top
   CHECK(entities[9] ==
         "5 0.33333333333333331 0 0 0.33333333333333331 1.3999999999999999 "
         "0.00066666666666666664 1 5 0");  // the feature: no corners
@@ -86,4 +87,18 @@ TEST_CASE("msh without curves or corners: only the surface", "[quadmesh][export]
   CHECK(msh.nodes.size() == 12);
   CHECK(msh.elements.size() == 6);
   CHECK(quadmesh::quad_msh(grid_without_curves()) == text);
+}
+
+TEST_CASE("every exporter writes an empty mesh", "[quadmesh][export]") {
+  quadmesh::QuadMesh m;
+  m.V.resize(0, 3);
+  m.Q.resize(0, 4);
+  const Msh msh = read_msh(quadmesh::quad_msh(m));
+  CHECK(msh.sections.at("$Nodes") == Strings{"0 0 0 0"});
+  CHECK(msh.sections.at("$Elements") == Strings{"0 0 0 0"});
+  CHECK(msh.sections.at("$Entities") == Strings{"0 0 1 0", "1 0 0 0 0 0 0 1 1 0"});
+  CHECK(quadmesh::quad_obj(m) == "# specquad quad mesh: 0 vertices, 0 quads\n");
+  CHECK_THAT(quadmesh::quad_ply(m), Catch::Contains("element face 0\n"));
+  CHECK_THAT(quadmesh::quad_vtu(m), Catch::Contains("NumberOfPoints=\"0\" NumberOfCells=\"0\""));
+  CHECK(quadmesh::quad_inp(m) == "*HEADING\nspecquad quad mesh: 0 vertices, 0 quads\n");
 }

@@ -34,3 +34,13 @@ TEST_CASE("obj refuses an invalid mesh", "[quadmesh][export]") {
   m.Q(0, 0) = 12;
   CHECK_THROWS_AS(quadmesh::quad_obj(m), InvalidInput);
 }
+
+TEST_CASE("exporters refuse rows without columns", "[quadmesh][export]") {
+  quadmesh::QuadMesh m = grid_mesh();
+  m.Q.resize(6, 0);
+  CHECK_THROWS_WITH(quadmesh::quad_ply(m), Catch::Contains("Q must have 4 columns"));
+  m = grid_mesh();
+  m.curve_edges.resize(10, 0);
+  CHECK_THROWS_WITH(quadmesh::quad_msh(m), Catch::Contains("curve_edges must have 2 columns"));
+  CHECK_THROWS_AS(quadmesh::quad_inp(m), InvalidInput);
+}

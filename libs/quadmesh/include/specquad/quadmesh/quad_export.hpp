@@ -28,7 +28,10 @@ std::string quad_vtu(const QuadMesh& mesh);
 /// (element type 3); one curve per curve id present in curve_edges (tags 1.. by increasing id)
 /// holding its 2-node lines (type 1), each curve in its own physical group "boundary_<id>" or
 /// "feature_<id>" (id: the prep curve id); one point per corner (tags 1.. by increasing vertex id)
-/// holding a 1-node element (type 15), all in the physical group "corners". Each node is listed
+/// holding a 1-node element (type 15), all in the physical group "corners". A curve's bounding
+/// points are its corner end points (start, then end); the surface's bounding curves are the
+/// boundary curves (feature curves lie inside it). Bounding boxes are those of the entity's
+/// nodes (the surface's: all of V). Each node is listed
 /// once, in the entity it lies on (a corner's point, else the lowest-id curve through it, else the
 /// surface). Node tag = vertex id + 1; element tags: quads 1..#Q in Q's order, then the lines,
 /// then the corner points.
