@@ -12,6 +12,14 @@ EXE_msc := extract-msc
 EXE_param := param-relax
 EXE_quad := subdivide
 
+# The products beside the states: the mesh files (copied from the quad state), the quality
+# report and the pictures, once their executables exist.
+HAVE_REPORT := $(wildcard apps/mesh-report/main.cpp)
+HAVE_RENDER := $(wildcard apps/render/main.cpp)
+MESH_FILES := $(addprefix $(STATE)/quad.,obj ply vtu msh inp)
+PRODUCTS := $(MESH_FILES) $(if $(HAVE_REPORT),$(STATE)/report.json) \
+  $(if $(HAVE_RENDER),$(addprefix $(STATE)/,qe.png density.png msc.png quad.png))
+
 stage_exists = $(wildcard apps/$(EXE_$(1))/main.cpp)
 FIRST_MISSING := $(firstword $(foreach s,$(STAGES),$(if $(call stage_exists,$(s)),,$(s))))
 # The stages before the first one that is not built yet.
@@ -29,14 +37,17 @@ ifeq ($(filter test build deps configure clean-build help,$(MAKECMDGOALS)),)
   $(call record_params,qe,$(QE_ARGS))
   $(call record_params,vib,$(VIB_ARGS))
   $(call record_params,msc,$(MSC_ARGS))
+  $(call record_params,param,$(PARAM_ARGS))
+  $(call record_params,quad,$(QUAD_ARGS))
 endif
 
 .PHONY: all clean
-all: $(if $(LAST_BUILT),$(STATE)/$(LAST_BUILT))
+all: $(if $(LAST_BUILT),$(STATE)/$(LAST_BUILT)) $(if $(FIRST_MISSING),,$(PRODUCTS))
 ifneq ($(FIRST_MISSING),)
 	@echo "pipeline: $(MODEL): ran $(BUILT_STAGES); stage '$(FIRST_MISSING)' ($(EXE_$(FIRST_MISSING))) is not built yet, stopping there. States are in $(STATE)/"
 else
-	@echo "pipeline: $(MODEL): done, results in $(STATE)/"
+	@echo "pipeline: $(MODEL): done; quad.{obj,ply,vtu,msh,inp}$(if $(HAVE_REPORT), and report.json) in $(STATE)/"
+	$(if $(HAVE_REPORT),@cat $(STATE)/report.txt)
 endif
 
 clean:
@@ -64,3 +75,26 @@ $(STATE)/vib: $(STATE)/qe $(call params_file,vib) $(BIN)/enhance-vibration
 $(STATE)/msc: $(STATE)/$(MSC_INPUT) $(call params_file,msc) $(BIN)/extract-msc
 	$(BIN)/extract-msc --in $< --out $@ $(MSC_ARGS)
 	@touch $@
+
+$(STATE)/param: $(STATE)/msc $(call params_file,param) $(BIN)/param-relax
+	$(BIN)/param-relax --in $< --out $@ $(PARAM_ARGS)
+	@touch $@
+
+$(STATE)/quad: $(STATE)/param $(call params_file,quad) $(BIN)/subdivide
+	$(BIN)/subdivide --in $< --out $@ $(QUAD_ARGS)
+	@touch $@
+
+$(MESH_FILES): $(STATE)/quad.%: $(STATE)/quad
+	cp $</quad.$* $@
+
+$(STATE)/report.json: $(STATE)/quad $(BIN)/mesh-report
+	$(BIN)/mesh-report --in $< --out $@ --quiet --table $(STATE)/report.txt
+
+$(STATE)/qe.png: $(STATE)/msc $(BIN)/render
+	$(BIN)/render --in $< --what qe --out $@ --quiet
+$(STATE)/msc.png: $(STATE)/msc $(BIN)/render
+	$(BIN)/render --in $< --what msc --out $@ --quiet
+$(STATE)/density.png: $(STATE)/prep $(BIN)/render
+	$(BIN)/render --in $< --what density --out $@ --quiet
+$(STATE)/quad.png: $(STATE)/quad $(BIN)/render
+	$(BIN)/render --in $< --what quad --out $@ --quiet

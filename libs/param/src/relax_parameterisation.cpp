@@ -1,5 +1,11 @@
 #include "specquad/param/relax_parameterisation.hpp"
 
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include <Eigen/LU>
+
 #include "specquad/core/errors.hpp"
 #include "specquad/param/merged_arcs.hpp"
 #include "specquad/param/square_map.hpp"
@@ -28,6 +34,27 @@ std::vector<std::pair<int, int>> node_corners(const LayoutContext& ctx) {
   return at;
 }
 
+/// The curve each arc runs along: every subdivision edge of its path halves a curve edge of one
+/// curve (descending arcs on curves, by the stratified gradient); -1 otherwise.
+std::vector<int> arc_curves(const LayoutContext& ctx, const std::vector<std::vector<int>>& paths) {
+  const int nv = static_cast<int>(ctx.V.rows());
+  std::vector<int> out(paths.size(), -1);
+  for (std::size_t a = 0; a < paths.size(); ++a) {
+    int curve = -2;
+    for (std::size_t i = 0; i + 1 < paths[a].size() && curve != -1; ++i) {
+      const int x = std::min(paths[a][i], paths[a][i + 1]), y = std::max(paths[a][i], paths[a][i + 1]);
+      // A half curve edge joins a vertex x < nV to the midpoint y = nV + e of an edge at x.
+      const int e = y - nv;
+      const bool half = x < nv && e >= 0 && e < ctx.topo.E.rows() &&
+                        (ctx.topo.E(e, 0) == x || ctx.topo.E(e, 1) == x) && ctx.curve_edge[e];
+      if (!half || (curve >= 0 && ctx.edge_curve[e] != curve)) curve = -1;
+      else curve = ctx.edge_curve[e];
+    }
+    out[a] = curve >= 0 ? curve : -1;
+  }
+  return out;
+}
+
 }  // namespace
 
 LayoutContext read_layout_context(const store::StateReader& msc) {
@@ -41,12 +68,20 @@ LayoutContext read_layout_context(const store::StateReader& msc) {
   ctx.F = int_matrix(*prep, "F", 3);
   ctx.topo = mesh::edge_topology(ctx.F, static_cast<int>(ctx.V.rows()));
   ctx.curve_edge.assign(ctx.topo.E.rows(), 0);
+  ctx.edge_curve.assign(ctx.topo.E.rows(), -1);
   const Eigen::MatrixXi ce = int_matrix(*prep, "curve_edges", 2);
+  const Eigen::VectorXi ce_curve = int_vector(*prep, "curve_edge_curve");
   for (Eigen::Index i = 0; i < ce.rows(); ++i) {
     const int e = ctx.topo.find(ce(i, 0), ce(i, 1));
     if (e < 0) throw InvalidInput("prep state: curve edge " + std::to_string(i) + " is not an edge");
     ctx.curve_edge[e] = 1;
+    ctx.edge_curve[e] = i < ce_curve.size() ? ce_curve(i) : -1;
   }
+  const store::NpyArray kind_array = prep->read_array("curve_kind");
+  ctx.curve_kind.assign(kind_array.as<std::uint8_t>(),
+                        kind_array.as<std::uint8_t>() + kind_array.size());
+  const Eigen::Matrix4d to_normalised = store::npy_to_matrix<double>(prep->read_array("transform"));
+  ctx.to_input = to_normalised.inverse();
   ctx.corner.assign(ctx.V.rows(), 0);
   for (int v : int_vector(*prep, "corners")) ctx.corner[v] = 1;
   const store::NpyArray type = msc.read_array("node_type");
@@ -76,6 +111,7 @@ LayoutContext read_layout_context(const store::StateReader& msc) {
   const auto paths = arc_paths(ctx.topo, static_cast<int>(ctx.V.rows()), off,
                                std::vector<int>(ids.data(), ids.data() + ids.size()));
   ctx.n_tails_unzipped = unzip_merged_arcs(ctx.bs, ctx.cell_arcs, paths, ctx.layout);
+  ctx.arc_curve = arc_curves(ctx, paths);
   ctx.patches = cell_patches(ctx.bs, ctx.layout);
   return ctx;
 }
@@ -88,10 +124,20 @@ ParamLocator::Hit locate_node(const ParamLocator& locator, const LayoutContext& 
   return {};
 }
 
+namespace {
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
 RelaxedParameterisation relax_parameterisation(const LayoutContext& ctx, const RelaxOptions& o) {
   RelaxedParameterisation out;
+  double t0 = now();
+  auto lap = [&](const char* what) { if (std::getenv("SPECQUAD_PROFILE")) fprintf(stderr, "%s %.3f\n", what, now() - t0); t0 = now(); };
   const Eigen::MatrixXd w = harmonic_weights(ctx.bs);
+  lap("weights");
   const CornerUV initial = cell_parameterisation(ctx.bs, ctx.patches, w);
+  lap("cells");
   const int n_cells = static_cast<int>(ctx.patches.cells.size());
   const Distortion d0 =
       parametric_distortion(ctx.bs, CellParameterisation{ctx.layout.sector_cell, initial}, n_cells);
@@ -108,11 +154,13 @@ RelaxedParameterisation relax_parameterisation(const LayoutContext& ctx, const R
     out.relaxation.uv = initial;
     out.relaxation.energy_initial = out.relaxation.energy_final = dirichlet_energy(ctx.bs, w, initial);
   }
+  lap("relax");
   out.param = relabel(ctx.patches, ctx.layout.sector_cell, out.relaxation.uv);
   const Distortion d1 = parametric_distortion(ctx.bs, out.param, n_cells);
   out.distortion_final = d1.per_cell;
   out.n_flipped_final = d1.n_flipped;
 
+  lap("relabel+distortion");
   const ParamLocator locator(ctx.bs, ctx.patches, out.param);
   const auto n_nodes = ctx.node_type.size();
   out.node_position.resize(n_nodes, 3);
@@ -129,6 +177,7 @@ RelaxedParameterisation relax_parameterisation(const LayoutContext& ctx, const R
             .transpose();
     out.node_move(n) = (out.node_position.row(n) - ctx.node_position.row(n)).norm();
   }
+  lap("nodes");
   return out;
 }
 

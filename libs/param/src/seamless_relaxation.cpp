@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include <Eigen/CholmodSupport>
@@ -274,7 +276,18 @@ RelaxationResult seamless_relaxation(const RelaxationInput& in) {
 
   RelaxationResult r;
   const auto t0 = std::chrono::steady_clock::now();
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver(sys.H);
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+  if (const char* m = std::getenv("SPECQUAD_ORDERING")) {
+    solver.cholmod().nmethods = 1;
+    solver.cholmod().method[0].ordering = std::atoi(m);
+  }
+  solver.analyzePattern(sys.H);
+  const auto ta = std::chrono::steady_clock::now();
+  solver.factorize(sys.H);
+  if (std::getenv("SPECQUAD_PROFILE"))
+    fprintf(stderr, "analyse %.3f factor %.3f\n",
+            std::chrono::duration<double>(ta - t0).count(),
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - ta).count());
   if (solver.info() != Eigen::Success)
     throw SolverError("param-relax: the relaxation system (" + std::to_string(sys.H.rows()) +
                       " unknowns) is not positive definite; check the layout for cells with "

@@ -19,11 +19,15 @@ struct LayoutContext {
   Eigen::MatrixXi F;
   mesh::EdgeTopology topo;
   std::vector<char> curve_edge;   ///< #E
+  std::vector<int> edge_curve;    ///< #E: curve id of a curve edge, -1 elsewhere
+  std::vector<std::uint8_t> curve_kind;  ///< per curve id: 0 boundary, 1 feature
+  std::vector<int> arc_curve;     ///< #A: the curve an arc runs along, -1 for interior arcs
   std::vector<char> corner;       ///< #V: prep corner
   Eigen::VectorXi node_type, node_cell, node_curve;
   Eigen::MatrixXd node_position;  ///< as extract-msc placed them
   Eigen::MatrixXi cell_arcs;      ///< #C x 4
   Eigen::MatrixXi arc_nodes;      ///< #A x 2 (saddle, extremum)
+  Eigen::Matrix4d to_input;       ///< normalised -> input coordinates (prep transform inverted)
   BarycentricSubdivision bs;
   QuadLayout layout;
   CellPatches patches;

@@ -1,0 +1,97 @@
+// subdivide: param state -> the final quad mesh (quad state + quad.obj/ply/vtu/msh/inp), in the
+// input's coordinates. See PIPELINE.md ("Stages") and docs/DESIGN.md ("subdivide").
+
+#include <CLI/CLI.hpp>
+
+#include "specquad/core/errors.hpp"
+#include "specquad/core/log.hpp"
+#include "specquad/core/stage_main.hpp"
+#include "specquad/quadmesh/quad_export.hpp"
+#include "specquad/subdivide/resample_layout.hpp"
+
+using namespace specquad;
+
+namespace {
+
+struct Options {
+  std::string in, out;
+  int resample = 0;  ///< N x N samples per cell; 0 = not asked for
+  int levels = 0;    ///< Catmull-Clark levels
+};
+
+param::CellParameterisation read_parameterisation(const store::StateReader& s) {
+  param::CellParameterisation p;
+  const Eigen::VectorXi cell = store::npy_to_matrix<std::int32_t>(s.read_array("sector_cell")).reshaped();
+  p.cell.assign(cell.data(), cell.data() + cell.size());
+  p.uv = store::npy_to_matrix<double>(s.read_array("sector_uv"));
+  if (p.uv.rows() != cell.size() || p.uv.cols() != 6)
+    throw InvalidInput(s.dir().string() + ": sector_uv must be (#sector_cell, 6)");
+  return p;
+}
+
+void write_outputs(const quadmesh::QuadMesh& m, store::StateWriter& state) {
+  quadmesh::write_quad_arrays(m, state);
+  state.write_file("quad_obj", "quad.obj", quadmesh::quad_obj(m), "obj");
+  state.write_file("quad_ply", "quad.ply", quadmesh::quad_ply(m), "ply");
+  state.write_file("quad_vtu", "quad.vtu", quadmesh::quad_vtu(m), "vtu");
+  state.write_file("quad_msh", "quad.msh", quadmesh::quad_msh(m), "msh");
+  state.write_file("quad_inp", "quad.inp", quadmesh::quad_inp(m), "inp");
+}
+
+void run(const Options& o, const std::string& command) {
+  PhaseTimer timer("subdivide");
+  timer.start("read states");
+  const store::StateReader param_state(o.in);
+  if (param_state.stage() != "param-relax")
+    throw InvalidInput(o.in + ": is a " + param_state.stage() + " state, expected param-relax");
+  const auto msc = param_state.find_upstream("extract-msc");
+  if (!msc) throw InvalidInput(o.in + ": no extract-msc state upstream of it");
+  const param::LayoutContext ctx = param::read_layout_context(*msc);
+  const param::CellParameterisation p = read_parameterisation(param_state);
+  const Eigen::MatrixXd nodes = store::npy_to_matrix<double>(param_state.read_array("node_position"));
+  timer.start("resample");
+  const int n = o.resample > 0 ? o.resample : 1;
+  subdivide::SurfacePoints points;
+  quadmesh::QuadMesh m = subdivide::resample_layout(ctx, p, nodes, n, &points);
+  subdivide::to_input_coordinates(ctx.to_input, m);
+
+  store::StateWriter state(o.out, "subdivide");
+  state.timer() = timer;
+  state.timer().start("write state");
+  state.set_command(command);
+  state.parameters() = store::Json{{"resample", n}, {"levels", o.levels}};
+  state.add_input_state("param", param_state);
+  write_outputs(m, state);
+  state.write_array("vertex_face", store::matrix_to_npy<std::int32_t>(points.face));
+  state.write_array("vertex_bary", store::matrix_to_npy<double>(points.bary));
+  auto& mt = state.metrics();
+  mt["n_vertices"] = m.V.rows();
+  mt["n_quads"] = m.Q.rows();
+  mt["n_curve_edges"] = m.curve_edges.rows();
+  mt["n_corners"] = m.corners.size();
+  mt["n_samples_missed"] = points.n_missed;
+  mt["worst_sample_miss"] = points.worst_miss;
+  state.timer().stop();
+  log_info("subdivide: " + std::to_string(m.Q.rows()) + " quads, " + std::to_string(m.V.rows()) +
+           " vertices, " + std::to_string(m.curve_edges.rows()) + " curve edges");
+  state.commit();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "subdivide: the final quad mesh from a param state, in the input's coordinates, as a "
+      "quad state plus quad.obj, quad.ply, quad.vtu, quad.msh (Gmsh 4.1, a physical group per "
+      "boundary and feature curve) and quad.inp (Abaqus S4 with NSET/ELSET per curve).",
+      "subdivide"};
+  Options o;
+  app.add_option("--in", o.in, "Input param state (param-relax)")->required();
+  app.add_option("--out", o.out, "Output quad state directory (written atomically)")->required();
+  app.add_option("--resample", o.resample,
+                 "Sample each cell's parameterisation on an N x N grid (N^2 quads per cell; "
+                 "default 1: one quad per cell)")
+      ->check(CLI::Range(0, 64));
+  add_common_options(app);
+  return stage_main(app, argc, argv, [&] { run(o, command_line(argc, argv)); });
+}

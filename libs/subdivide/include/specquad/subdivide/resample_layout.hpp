@@ -1,0 +1,30 @@
+#pragma once
+// The final quad mesh from the relaxed parameterisation: every cell sampled on an N x N grid of
+// its square (N = 1: the layout itself, one quad per cell), conforming across cells because each
+// arc's samples are computed once and shared by the two cells on either side of it.
+
+#include "specquad/param/relax_parameterisation.hpp"
+#include "specquad/quadmesh/quad_mesh.hpp"
+
+namespace specquad::subdivide {
+
+/// Where each vertex of the mesh lies on the input surface.
+struct SurfacePoints {
+  Eigen::VectorXi face;  ///< #V: face of the prep mesh
+  Eigen::MatrixXd bary;  ///< #V x 3: barycentric coordinates in it
+  int n_missed = 0;      ///< samples found only approximately (outside every small triangle)
+  double worst_miss = 0.0;  ///< most negative barycentric weight among them
+};
+
+/// Samples the parameterisation. `node_position` (#nodes x 3, normalised) are param-relax's
+/// relaxed nodes. The mesh is returned in normalised coordinates with its curve edges, curve
+/// ids, kinds and corners; `points` says where each vertex lies.
+quadmesh::QuadMesh resample_layout(const param::LayoutContext& ctx,
+                                   const param::CellParameterisation& param,
+                                   const Eigen::MatrixXd& node_position, int n,
+                                   SurfacePoints* points = nullptr);
+
+/// Maps a mesh from normalised to input coordinates with a 4x4 homogeneous matrix.
+void to_input_coordinates(const Eigen::Matrix4d& to_input, quadmesh::QuadMesh& mesh);
+
+}  // namespace specquad::subdivide

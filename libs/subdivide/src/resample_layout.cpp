@@ -1,0 +1,163 @@
+#include "specquad/subdivide/resample_layout.hpp"
+
+#include <map>
+
+#include "specquad/core/errors.hpp"
+#include "specquad/param/square_map.hpp"
+
+namespace specquad::subdivide {
+namespace {
+
+struct Builder {
+  const param::LayoutContext& ctx;
+  const param::ParamLocator locator;
+  int n;
+  std::vector<Eigen::Vector3d> position;
+  std::vector<int> face;
+  std::vector<Eigen::Vector3d> bary;
+  std::vector<int> vertex_curve;
+  int n_missed = 0;
+  double worst_miss = 0.0;
+  std::vector<int> node_vertex;               ///< #nodes
+  std::map<std::pair<int, int>, int> arc_vertex;  ///< (arc, index from its saddle) -> vertex
+
+  int add(const Eigen::Vector3d& x, int f, const Eigen::Vector3d& b, int curve) {
+    position.push_back(x);
+    face.push_back(f);
+    bary.push_back(b);
+    vertex_curve.push_back(curve);
+    return static_cast<int>(position.size()) - 1;
+  }
+
+  /// A vertex at (u, v) of cell c.
+  int sample(int c, const Eigen::Vector2d& uv, int curve) {
+    const param::ParamLocator::Hit h = locator.locate(c, uv);
+    if (h.triangle < 0)
+      throw SolverError("subdivide: cell " + std::to_string(c) + " has no point at (" +
+                        std::to_string(uv.x()) + ", " + std::to_string(uv.y()) + ")");
+    if (h.inside < -1e-6) {
+      ++n_missed;
+      worst_miss = std::min(worst_miss, h.inside);
+    }
+    const Eigen::Vector3d w = h.weights.cwiseMax(0.0) / h.weights.cwiseMax(0.0).sum();
+    return add(locator.position(h), h.triangle / 6, ctx.bs.face_coordinates(h.triangle, w), curve);
+  }
+
+  /// Vertex i (0..n) along side k of cell c, counted from corner k.
+  int side_vertex(int c, int k, int i) {
+    const int a = ctx.cell_arcs(c, k);
+    const int from = ctx.layout.cell_nodes(c, k), to = ctx.layout.cell_nodes(c, (k + 1) % 4);
+    if (i == 0) return node_vertex[from];
+    if (i == n) return node_vertex[to];
+    const bool forward = ctx.arc_nodes(a, 0) == from;
+    const std::pair<int, int> key{a, forward ? i : n - i};
+    const auto it = arc_vertex.find(key);
+    if (it != arc_vertex.end()) return it->second;
+    const Eigen::Vector2d c0 = param::square_corner(k), c1 = param::square_corner(k + 1);
+    const double t = static_cast<double>(i) / n;
+    const int v = sample(c, (1 - t) * c0 + t * c1, ctx.arc_curve[a]);
+    arc_vertex.emplace(key, v);
+    return v;
+  }
+};
+
+/// Grid vertex (i, j) of cell c: corner (0,0) is the cell's corner 0, u along side 0.
+int grid_vertex(Builder& b, int c, int i, int j) {
+  const int n = b.n;
+  if (j == 0) return b.side_vertex(c, 0, i);
+  if (i == n) return b.side_vertex(c, 1, j);
+  if (j == n) return b.side_vertex(c, 2, n - i);
+  if (i == 0) return b.side_vertex(c, 3, n - j);
+  return b.sample(c, Eigen::Vector2d(static_cast<double>(i) / n, static_cast<double>(j) / n), -1);
+}
+
+void add_nodes(Builder& b, const Eigen::MatrixXd& node_position) {
+  const auto& ctx = b.ctx;
+  const param::ParamLocator& loc = b.locator;
+  for (Eigen::Index node = 0; node < node_position.rows(); ++node) {
+    const param::ParamLocator::Hit h = param::locate_node(loc, ctx, static_cast<int>(node));
+    const Eigen::Vector3d w = h.triangle >= 0
+                                  ? Eigen::Vector3d(h.weights.cwiseMax(0.0) /
+                                                    h.weights.cwiseMax(0.0).sum())
+                                  : Eigen::Vector3d(1, 0, 0);
+    const int f = h.triangle >= 0 ? h.triangle / 6 : 0;
+    const Eigen::Vector3d bary =
+        h.triangle >= 0 ? ctx.bs.face_coordinates(h.triangle, w) : Eigen::Vector3d(1, 0, 0);
+    b.node_vertex.push_back(
+        b.add(node_position.row(node).transpose(), f, bary, ctx.node_curve(node)));
+  }
+}
+
+void add_curve_edges(const Builder& b, const std::vector<std::array<int, 3>>& edges,
+                     quadmesh::QuadMesh& m) {
+  m.curve_edges.resize(static_cast<Eigen::Index>(edges.size()), 2);
+  m.curve_edge_curve.resize(static_cast<Eigen::Index>(edges.size()));
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    m.curve_edges.row(i) << edges[i][0], edges[i][1];
+    m.curve_edge_curve(i) = edges[i][2];
+  }
+  for (std::uint8_t k : b.ctx.curve_kind) m.curve_kind.push_back(static_cast<quadmesh::CurveKind>(k));
+}
+
+}  // namespace
+
+quadmesh::QuadMesh resample_layout(const param::LayoutContext& ctx,
+                                   const param::CellParameterisation& param,
+                                   const Eigen::MatrixXd& node_position, int n,
+                                   SurfacePoints* points) {
+  if (n < 1) throw InvalidInput("subdivide: --resample must be at least 1");
+  Builder b{ctx, param::ParamLocator(ctx.bs, ctx.patches, param), n, {}, {}, {}, {}, 0, 0.0, {},
+            {}};
+  add_nodes(b, node_position);
+  const auto n_cells = static_cast<int>(ctx.patches.cells.size());
+  std::vector<std::array<int, 4>> quads;
+  std::vector<std::array<int, 3>> curve_edges;  // (a, b, curve), each once
+  for (int c = 0; c < n_cells; ++c) {
+    std::vector<int> grid((n + 1) * (n + 1));
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) grid[j * (n + 1) + i] = grid_vertex(b, c, i, j);
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        quads.push_back({grid[j * (n + 1) + i], grid[j * (n + 1) + i + 1],
+                         grid[(j + 1) * (n + 1) + i + 1], grid[(j + 1) * (n + 1) + i]});
+    for (int k = 0; k < 4; ++k) {
+      const int a = ctx.cell_arcs(c, k);
+      const param::SideNeighbour nb = ctx.patches.cells[c].neighbour[k];
+      // Each curve side once: from the cell with the lower id (or the only cell).
+      if (ctx.arc_curve[a] < 0 || (nb.cell >= 0 && nb.cell < c)) continue;
+      for (int i = 0; i < n; ++i)
+        curve_edges.push_back({b.side_vertex(c, k, i), b.side_vertex(c, k, i + 1), ctx.arc_curve[a]});
+    }
+  }
+  quadmesh::QuadMesh m;
+  m.V.resize(static_cast<Eigen::Index>(b.position.size()), 3);
+  for (std::size_t v = 0; v < b.position.size(); ++v) m.V.row(v) = b.position[v].transpose();
+  m.Q.resize(static_cast<Eigen::Index>(quads.size()), 4);
+  for (std::size_t q = 0; q < quads.size(); ++q)
+    m.Q.row(q) << quads[q][0], quads[q][1], quads[q][2], quads[q][3];
+  add_curve_edges(b, curve_edges, m);
+  m.vertex_curve = Eigen::Map<const Eigen::VectorXi>(b.vertex_curve.data(),
+                                                     static_cast<Eigen::Index>(b.vertex_curve.size()));
+  std::vector<int> corners;
+  for (Eigen::Index node = 0; node < ctx.node_type.size(); ++node)
+    if (ctx.node_type(node) == 0 && ctx.corner[ctx.node_cell(node)])
+      corners.push_back(b.node_vertex[node]);
+  m.corners = Eigen::Map<const Eigen::VectorXi>(corners.data(), static_cast<Eigen::Index>(corners.size()));
+  if (points) {
+    points->face = Eigen::Map<const Eigen::VectorXi>(b.face.data(), static_cast<Eigen::Index>(b.face.size()));
+    points->bary.resize(static_cast<Eigen::Index>(b.bary.size()), 3);
+    for (std::size_t v = 0; v < b.bary.size(); ++v) points->bary.row(v) = b.bary[v].transpose();
+    points->n_missed = b.n_missed;
+    points->worst_miss = b.worst_miss;
+  }
+  return m;
+}
+
+void to_input_coordinates(const Eigen::Matrix4d& to_input, quadmesh::QuadMesh& mesh) {
+  for (Eigen::Index v = 0; v < mesh.V.rows(); ++v) {
+    const Eigen::Vector4d x(mesh.V(v, 0), mesh.V(v, 1), mesh.V(v, 2), 1.0);
+    mesh.V.row(v) = (to_input * x).head<3>().transpose();
+  }
+}
+
+}  // namespace specquad::subdivide
