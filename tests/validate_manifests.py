@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Validates every manifest.json under the given directories against schemas/<stage>.schema.json.
+"""Validates every manifest.json under the given directories against schemas/<stage>.schema.json,
+and every report.json (mesh-report's quality report) against schemas/report.schema.json.
 
 Usage: validate_manifests.py SCHEMA_DIR ROOT [ROOT ...]
 Fails if a manifest does not validate, if its stage has no schema, or if no manifest is found
@@ -10,6 +11,12 @@ import pathlib
 import sys
 
 import jsonschema
+
+
+def files_named(roots, name):
+    """Every file called `name` under the roots, outside hidden (temporary) directories."""
+    return sorted(m for r in roots if r.exists() for m in r.rglob(name)
+                  if not any(part.startswith(".") for part in m.relative_to(r).parts[:-1]))
 
 
 def load_validator(schema_dir: pathlib.Path, stage: str):
@@ -26,8 +33,7 @@ def load_validator(schema_dir: pathlib.Path, stage: str):
 def main() -> int:
     schema_dir = pathlib.Path(sys.argv[1])
     roots = [pathlib.Path(p) for p in sys.argv[2:]]
-    manifests = sorted(m for r in roots if r.exists() for m in r.rglob("manifest.json")
-                       if not any(part.startswith(".") for part in m.relative_to(r).parts[:-1]))
+    manifests = files_named(roots, "manifest.json")
     if not manifests:
         print(f"no manifest.json under {', '.join(map(str, roots))}: nothing validated", file=sys.stderr)
         return 1
@@ -43,8 +49,18 @@ def main() -> int:
             failures += 1
             where = "/".join(str(p) for p in e.path) or "(top)"
             print(f"{m}: {where}: {e.message[:300]}", file=sys.stderr)
+    for m in files_named(roots, "report.json"):
+        if "report" not in validators:
+            validators["report"] = load_validator(schema_dir, "report")
+        errors = sorted(validators["report"].iter_errors(json.loads(m.read_text())),
+                        key=lambda e: list(e.path))
+        per_stage["report.json"] = per_stage.get("report.json", 0) + 1
+        for e in errors[:5]:
+            failures += 1
+            where = "/".join(str(p) for p in e.path) or "(top)"
+            print(f"{m}: {where}: {e.message[:300]}", file=sys.stderr)
     summary = ", ".join(f"{n} {s}" for s, n in sorted(per_stage.items()))
-    print(f"validated {len(manifests)} manifests ({summary}); {failures} errors")
+    print(f"validated {sum(per_stage.values())} files ({summary}); {failures} errors")
     return 1 if failures else 0
 
 

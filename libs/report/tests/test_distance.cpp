@@ -1,0 +1,64 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "grid_fixtures.hpp"
+#include "specquad/report/hausdorff_distance.hpp"
+
+using namespace specquad::report;
+
+namespace {
+
+DistanceFigures measure(const specquad::quadmesh::QuadMesh& m, const SurfaceReference& s) {
+  Eigen::MatrixXd TV;
+  Eigen::MatrixXi TF;
+  face_fan_triangles(m.V, all_faces(m.Q, {}), TV, TF);
+  return distance_figures(TriangleQuery(TV, TF), TriangleQuery(s.V, s.F),
+                          mean_edge_length(s.V, s.F));
+}
+
+}  // namespace
+
+TEST_CASE("closest point on a triangle: face, edge and vertex regions") {
+  const Eigen::Vector3d a(0, 0, 0), b(1, 0, 0), c(0, 1, 0);
+  Eigen::Vector3d w;
+  CHECK((closest_point_on_triangle({0.2, 0.3, 5}, a, b, c, &w) - Eigen::Vector3d(0.2, 0.3, 0))
+            .norm() < 1e-12);
+  CHECK(w.sum() == Approx(1.0));
+  CHECK((closest_point_on_triangle({0.5, -2, 1}, a, b, c) - Eigen::Vector3d(0.5, 0, 0)).norm() <
+        1e-12);
+  CHECK((closest_point_on_triangle({2, 2, 0}, a, b, c) - Eigen::Vector3d(0.5, 0.5, 0)).norm() <
+        1e-12);
+  CHECK((closest_point_on_triangle({-1, -1, 0}, a, b, c) - a).norm() < 1e-12);
+  CHECK(squared_distance_to_segment({0.5, 1, 0}, a, b) == Approx(1.0));
+}
+
+TEST_CASE("a grid is at Hausdorff distance 0 from its own triangulation") {
+  const auto m = test::grid_quad_mesh(6, 0.5);
+  const DistanceFigures d = measure(m, test::grid_surface(6, 0.5));
+  CHECK(d.hausdorff == Approx(0.0).margin(1e-12));
+  CHECK(d.mean_distance == Approx(0.0).margin(1e-12));
+  CHECK(d.diagonal == Approx(3.0 * std::sqrt(2.0)));
+  CHECK(d.n_quad_samples > 0);
+  CHECK(d.n_input_samples == 49 + 72);
+}
+
+TEST_CASE("a grid lifted off its plane by d is at Hausdorff distance d") {
+  const double lift = 0.07;
+  const auto m = test::grid_quad_mesh(6, 0.5, 0.0, lift);
+  const DistanceFigures d = measure(m, test::grid_surface(6, 0.5));
+  CHECK(d.hausdorff == Approx(lift));
+  CHECK(d.hausdorff_quad_to_input == Approx(lift));
+  CHECK(d.hausdorff_input_to_quad == Approx(lift));
+  CHECK(d.mean_distance == Approx(lift));
+  CHECK(d.hausdorff / d.diagonal == Approx(lift / (3.0 * std::sqrt(2.0))));
+}
+
+TEST_CASE("a quad mesh covering half the input sees the other half from the input side") {
+  // Input: [0,3]^2; quads: [0,3] x [0,1.5]. The farthest input point is 1.5 from the quads.
+  const auto s = test::grid_surface(6, 0.5);
+  auto m = test::grid_quad_mesh(6, 0.5);
+  m.Q = m.Q.topRows(18).eval();
+  const DistanceFigures d = measure(m, s);
+  CHECK(d.hausdorff_quad_to_input == Approx(0.0).margin(1e-12));
+  CHECK(d.hausdorff_input_to_quad == Approx(1.5));
+}
