@@ -79,7 +79,10 @@ Json size_json(const SizeFigures& s) {
 
 std::string line(const char* name, double value, const char* unit = "") {
   char buf[160];
-  std::snprintf(buf, sizeof buf, "  %-36s %12.6g %s\n", name, value, unit);
+  if (std::isfinite(value))
+    std::snprintf(buf, sizeof buf, "  %-36s %12.6g %s\n", name, value, unit);
+  else
+    std::snprintf(buf, sizeof buf, "  %-36s %12s\n", name, "n/a");
   return buf;
 }
 
