@@ -15,7 +15,7 @@ TEST_CASE("a grid's boundary lies on its quad edges") {
   CHECK(a.length_feature == 0.0);
 }
 
-TEST_CASE("curves away from the quad edges are not aligned; a feature curve is counted apart") {
+TEST_CASE("curves away from the quad edges are not aligned and a feature curve is counted apart") {
   // Quads: the grid lifted by 0.1 (edge length 1): no curve sample is within 0.01.
   const auto lifted = test::grid_quad_mesh(3, 1.0, 0.0, 0.1);
   auto s = test::grid_surface(3, 1.0);

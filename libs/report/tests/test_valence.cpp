@@ -26,7 +26,7 @@ void star_quads(int k, Eigen::MatrixXd& V, Polygons& faces, Eigen::VectorXi& cor
 
 }  // namespace
 
-TEST_CASE("a regular grid has no singularities; its corners are excluded") {
+TEST_CASE("a regular grid has no singularities and its corners are excluded") {
   const auto m = test::grid_quad_mesh(4, 1.0);
   const auto v = valence_figures(static_cast<int>(m.V.rows()), mesh_edges(all_faces(m.Q, {})),
                                  m.corners, m.vertex_curve, m.curve_kind);
