@@ -13,6 +13,7 @@
 #include "specquad/core/stage_main.hpp"
 #include "specquad/report/quality_report.hpp"
 #include "specquad/report/read_polygon_obj.hpp"
+#include "specquad/report/snap_to_curves.hpp"
 #include "specquad/store/sha256.hpp"
 #include "write_report.hpp"
 
@@ -50,6 +51,9 @@ store::StateReader open_prep(const std::string& dir) {
 
 Loaded load_state(const Paths& p) {
   const store::StateReader quad(p.in);
+  if (!quad.has_output("Q"))
+    throw InvalidInput(p.in + ": is a " + quad.stage() +
+                       " state without quad arrays (V, Q, ...), expected a subdivide state");
   const std::optional<store::StateReader> prep = quad.find_upstream("prep-features");
   if (!prep) throw InvalidInput(p.in + ": no prep-features state upstream of it");
   Loaded l;
@@ -69,6 +73,8 @@ Loaded load_obj(const Paths& p) {
   l.non_quads = std::move(obj.non_quads);
   l.quads.curve_kind = l.surface.curve_kind;
   l.quads.corners = report::snap_corners(l.quads.V, l.surface.V, l.surface.corners);
+  l.quads.vertex_curve = report::snap_curve_vertices(
+      l.quads.V, report::mesh_edges(report::all_faces(l.quads.Q, l.non_quads)), l.surface);
   l.inputs.push_back(Json{{"name", "mesh"},
                           {"kind", "file"},
                           {"path", p.mesh},

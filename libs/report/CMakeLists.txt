@@ -14,6 +14,7 @@ add_library(specquad_report
   src/feature_alignment.cpp
   src/size_fidelity.cpp
   src/read_polygon_obj.cpp
+  src/snap_to_curves.cpp
   src/quality_report.cpp
   src/report_json.cpp)
 target_include_directories(specquad_report PUBLIC include)

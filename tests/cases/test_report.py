@@ -73,6 +73,9 @@ def case_square_layout():
              harness.OUT / "quiet" / "report.json", check=False)
     expect_equal(rq.code, 4, "unwritable report path (missing directory) exit status")
     expect_equal(len(rq.error_lines()), 1, "one error line")
+    rm = run("mesh-report", "--in", msc, "--out", harness.OUT / "msc.json", check=False)
+    expect_equal(rm.code, 2, "an msc state is not a quad state")
+    expect("expected a subdivide state" in rm.stderr, rm.stderr)
 
 
 def bad_obj(name, text):

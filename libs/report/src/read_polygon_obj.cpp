@@ -109,18 +109,4 @@ PolygonObj read_polygon_obj(const std::filesystem::path& file) {
   return out;
 }
 
-Eigen::VectorXi snap_corners(const Eigen::MatrixXd& V, const Eigen::MatrixXd& input_V,
-                             const Eigen::VectorXi& input_corners) {
-  std::vector<int> out;
-  if (V.rows() == 0) return Eigen::VectorXi(0);
-  for (Eigen::Index k = 0; k < input_corners.size(); ++k) {
-    Eigen::Index best = 0;
-    (V.rowwise() - input_V.row(input_corners[k])).rowwise().squaredNorm().minCoeff(&best);
-    out.push_back(static_cast<int>(best));
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return Eigen::Map<Eigen::VectorXi>(out.data(), static_cast<Eigen::Index>(out.size()));
-}
-
 }  // namespace specquad::report

@@ -34,7 +34,8 @@ TEST_CASE("a sheared grid has scaled Jacobian cos(shear) and angles 90 -+ shear"
   CHECK(s.max_aspect_ratio == Approx(1.0));
 }
 
-TEST_CASE("a quad with a reflex corner is inverted and a rectangle's aspect ratio is its side ratio") {
+TEST_CASE(
+    "a quad with a reflex corner is inverted and a rectangle's aspect ratio is its side ratio") {
   Eigen::MatrixXd V(8, 3);
   V << 0, 0, 0, 1, 0, 0, 0.2, 0.2, 0, 0, 1, 0,  // arrowhead: reflex corner at vertex 2
       2, 0, 0, 5, 0, 0, 5, 1, 0, 2, 1, 0;       // 3 x 1 rectangle

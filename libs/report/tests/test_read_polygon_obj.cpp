@@ -1,8 +1,10 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "grid_fixtures.hpp"
 #include "specquad/core/errors.hpp"
 #include "specquad/report/read_polygon_obj.hpp"
+#include "specquad/report/snap_to_curves.hpp"
 #include "specquad/testing/testing.hpp"
 
 using namespace specquad::report;
@@ -64,4 +66,16 @@ TEST_CASE("corners snap to the nearest mesh vertex") {
   REQUIRE(s.size() == 2);
   CHECK(s[0] == 0);
   CHECK(s[1] == 1);
+}
+
+TEST_CASE("quad vertices on an input curve take its id") {
+  const auto s = test::grid_surface(4, 1.0);
+  auto m = test::grid_quad_mesh(4, 1.0);
+  m.V(test::grid_index(4, 2, 0), 1) = 0.001;  // within 1% of the mean edge (1): still on curve 0
+  m.V(test::grid_index(4, 2, 4), 1) = 3.9;    // 0.1 off curve 2
+  const Eigen::VectorXi c = snap_curve_vertices(m.V, mesh_edges(all_faces(m.Q, {})), s);
+  CHECK(c[test::grid_index(4, 2, 0)] == 0);
+  CHECK(c[test::grid_index(4, 2, 4)] == -1);
+  CHECK(c[test::grid_index(4, 1, 1)] == -1);
+  CHECK(c[test::grid_index(4, 4, 2)] == 1);
 }

@@ -23,9 +23,4 @@ struct PolygonObj {
 /// 3 or repeated vertices, or a file without faces.
 PolygonObj read_polygon_obj(const std::filesystem::path& file);
 
-/// The vertex of V nearest to each input corner (ascending, duplicates removed): corners for a mesh
-/// that does not carry its own.
-Eigen::VectorXi snap_corners(const Eigen::MatrixXd& V, const Eigen::MatrixXd& input_V,
-                             const Eigen::VectorXi& input_corners);
-
 }  // namespace specquad::report
