@@ -2,6 +2,8 @@
 // seamless parameterisation; relaxed node positions). See PIPELINE.md ("Stages") and
 // docs/DESIGN.md ("param-relax").
 
+#include <cmath>
+
 #include <CLI/CLI.hpp>
 
 #include "specquad/core/log.hpp"
@@ -15,15 +17,6 @@ namespace {
 struct Paths {
   std::string in, out;
 };
-
-/// Mean length of the layout's arcs, as straight segments between their nodes.
-double mean_arc_chord(const param::LayoutContext& ctx) {
-  double sum = 0.0;
-  for (Eigen::Index a = 0; a < ctx.arc_nodes.rows(); ++a)
-    sum += (ctx.node_position.row(ctx.arc_nodes(a, 0)) - ctx.node_position.row(ctx.arc_nodes(a, 1)))
-               .norm();
-  return ctx.arc_nodes.rows() > 0 ? sum / static_cast<double>(ctx.arc_nodes.rows()) : 1.0;
-}
 
 void write_arrays(const param::LayoutContext& ctx, const param::RelaxedParameterisation& r,
                   store::StateWriter& state) {
@@ -47,13 +40,30 @@ void write_arrays(const param::LayoutContext& ctx, const param::RelaxedParameter
   state.write_array("cell_neighbour_side", store::matrix_to_npy<std::int32_t>(nb_side));
 }
 
+/// Mean and maximum over the cells that have a value (invalid cells hold NaN); 1 if none.
+double valid_mean(const Eigen::VectorXd& v) {
+  double sum = 0.0;
+  int n = 0;
+  for (double x : v)
+    if (std::isfinite(x)) sum += x, ++n;
+  return n ? sum / n : 1.0;
+}
+double valid_max(const Eigen::VectorXd& v) {
+  double m = 1.0;
+  for (double x : v)
+    if (std::isfinite(x)) m = std::max(m, x);
+  return m;
+}
+
 void fill_metrics(const param::LayoutContext& ctx, const param::RelaxedParameterisation& r,
                   bool relax, store::Json& m) {
-  const double chord = mean_arc_chord(ctx);
+  const double chord = param::mean_arc_chord(ctx);
   m["n_cells"] = ctx.patches.cells.size();
   m["n_nodes"] = ctx.node_type.size();
   m["iterations"] = relax ? 1 : 0;
   m["n_tails_unzipped"] = ctx.n_tails_unzipped;
+  m["n_nodes_kept"] = r.n_nodes_kept;
+  m["n_corners_moved_to_merge_points"] = ctx.moved_corner_points.size();
   m["n_unknowns"] = r.relaxation.n_unknowns;
   m["n_points_fixed"] = r.relaxation.n_points_fixed;
   m["n_singular_points"] = r.relaxation.n_singular_points;
@@ -64,10 +74,16 @@ void fill_metrics(const param::LayoutContext& ctx, const param::RelaxedParameter
   m["mean_node_move"] = r.node_move.size() ? r.node_move.mean() : 0.0;
   m["max_node_move_fraction_of_arc"] = (r.node_move.size() ? r.node_move.maxCoeff() : 0.0) / chord;
   m["mean_arc_chord"] = chord;
-  m["distortion_mean_initial"] = r.distortion_initial.size() ? r.distortion_initial.mean() : 1.0;
-  m["distortion_max_initial"] = r.distortion_initial.size() ? r.distortion_initial.maxCoeff() : 1.0;
-  m["distortion_mean"] = r.distortion_final.size() ? r.distortion_final.mean() : 1.0;
-  m["distortion_max"] = r.distortion_final.size() ? r.distortion_final.maxCoeff() : 1.0;
+  m["n_cells_parameterised"] = ctx.patches.cells.size() - ctx.patches.n_invalid();
+  m["distortion_mean_initial"] = valid_mean(r.distortion_initial);
+  m["distortion_max_initial"] = valid_max(r.distortion_initial);
+  m["distortion_mean"] = valid_mean(r.distortion_final);
+  m["distortion_max"] = valid_max(r.distortion_final);
+  std::vector<std::string> warnings;
+  for (const auto& c : ctx.patches.cells)
+    if (!c.valid && warnings.size() < 20)
+      warnings.push_back(c.problem + ": left out of the parameterisation");
+  m["warnings"] = warnings;
   m["n_flipped_triangles_initial"] = r.n_flipped_initial;
   m["n_flipped_triangles"] = r.n_flipped_final;
   m["solve_seconds"] = r.relaxation.solve_seconds;
@@ -79,9 +95,10 @@ void print_summary(const store::Json& m) {
            std::to_string(m["distortion_mean"].get<double>()) + ", max " +
            std::to_string(m["distortion_max_initial"].get<double>()) + " -> " +
            std::to_string(m["distortion_max"].get<double>()) + "; largest node move " +
-           std::to_string(m["max_node_move_fraction_of_arc"].get<double>()) +
-           " of the mean arc; " + std::to_string(m["n_flipped_triangles"].get<int>()) +
-           " flipped small triangles");
+           std::to_string(m["max_node_move_fraction_of_arc"].get<double>()) + " of the mean arc; " +
+           std::to_string(m["n_flipped_triangles"].get<int>()) + " flipped small triangles; " +
+           std::to_string(m["n_cells_parameterised"].get<int>()) + " of the cells parameterised");
+  for (const auto& w : m["warnings"]) log_warning("param-relax: " + w.get<std::string>());
 }
 
 void run(const Paths& p, const param::RelaxOptions& o, const std::string& command) {

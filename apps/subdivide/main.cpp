@@ -21,7 +21,8 @@ struct Options {
 
 param::CellParameterisation read_parameterisation(const store::StateReader& s) {
   param::CellParameterisation p;
-  const Eigen::VectorXi cell = store::npy_to_matrix<std::int32_t>(s.read_array("sector_cell")).reshaped();
+  const Eigen::VectorXi cell =
+      store::npy_to_matrix<std::int32_t>(s.read_array("sector_cell")).reshaped();
   p.cell.assign(cell.data(), cell.data() + cell.size());
   p.uv = store::npy_to_matrix<double>(s.read_array("sector_uv"));
   if (p.uv.rows() != cell.size() || p.uv.cols() != 6)
@@ -48,7 +49,8 @@ void run(const Options& o, const std::string& command) {
   if (!msc) throw InvalidInput(o.in + ": no extract-msc state upstream of it");
   const param::LayoutContext ctx = param::read_layout_context(*msc);
   const param::CellParameterisation p = read_parameterisation(param_state);
-  const Eigen::MatrixXd nodes = store::npy_to_matrix<double>(param_state.read_array("node_position"));
+  const Eigen::MatrixXd nodes =
+      store::npy_to_matrix<double>(param_state.read_array("node_position"));
   timer.start("resample");
   const int n = o.resample > 0 ? o.resample : 1;
   subdivide::SurfacePoints points;
@@ -71,6 +73,7 @@ void run(const Options& o, const std::string& command) {
   mt["n_corners"] = m.corners.size();
   mt["n_samples_missed"] = points.n_missed;
   mt["worst_sample_miss"] = points.worst_miss;
+  mt["n_samples_interpolated"] = points.n_interpolated;
   state.timer().stop();
   log_info("subdivide: " + std::to_string(m.Q.rows()) + " quads, " + std::to_string(m.V.rows()) +
            " vertices, " + std::to_string(m.curve_edges.rows()) + " curve edges");

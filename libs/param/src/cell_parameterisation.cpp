@@ -87,9 +87,10 @@ void parameterise_cell(const BarycentricSubdivision& bs, const CellPatch& p,
 
 CornerUV cell_parameterisation(const BarycentricSubdivision& bs, const CellPatches& patches,
                                const Eigen::MatrixXd& weights) {
-  CornerUV uv(bs.n_triangles(), 6);
+  CornerUV uv = CornerUV::Zero(bs.n_triangles(), 6);
   for (std::size_t c = 0; c < patches.cells.size(); ++c)
-    parameterise_cell(bs, patches.cells[c], weights, static_cast<int>(c), uv);
+    if (patches.cells[c].valid)
+      parameterise_cell(bs, patches.cells[c], weights, static_cast<int>(c), uv);
   return uv;
 }
 

@@ -1,7 +1,5 @@
 #include "specquad/param/cell_patches.hpp"
 
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include "specquad/core/errors.hpp"
@@ -28,15 +26,18 @@ std::pair<int, int> next_boundary(const BarycentricSubdivision& bs, const std::v
   throw InvalidInput("param-relax: a cell boundary does not close (corrupt sector_cell)");
 }
 
+/// A cell that cannot be parameterised onto the square, with the reason.
+struct CellProblem {
+  std::string what;
+};
+
 [[noreturn]] void not_a_quad(int c, const std::string& why) {
-  throw InvalidInput("param-relax: cell " + std::to_string(c) + " " + why +
-                     "; param-relax needs a pure-quad layout (rerun extract-msc with --repair "
-                     "or a larger --persistence)");
+  throw CellProblem{"cell " + std::to_string(c) + " " + why};
 }
 
 void trace_loop(const BarycentricSubdivision& bs, const QuadLayout& layout, int c,
                 const std::vector<std::pair<int, int>>& boundary, CellPatch& p) {
-  const int start_point = layout.node_point[layout.cell_nodes(c, 0)];
+  const int start_point = layout.corner(c, 0);
   int s = -1, i = -1;
   for (const auto& [bs_s, bs_i] : boundary)
     if (bs.T(bs_s, bs_i) == start_point) s = bs_s, i = bs_i;
@@ -52,21 +53,40 @@ void trace_loop(const BarycentricSubdivision& bs, const QuadLayout& layout, int 
     not_a_quad(c, "has " + std::to_string(boundary.size() - p.loop.size()) +
                       " boundary edges off its outer loop (holes or pinches)");
   int k = 0;
-  if (std::getenv("SPECQUAD_DEBUG_CELL") && std::atoi(std::getenv("SPECQUAD_DEBUG_CELL")) == c) {
-    for (std::size_t n = 0; n < p.loop.size(); ++n)
-      for (int j = 0; j < 4; ++j)
-        if (p.loop[n] == layout.node_point[layout.cell_nodes(c, j)])
-          fprintf(stderr, "loop %zu/%zu: corner %d\n", n, p.loop.size(), j);
-  }
   for (std::size_t n = 0; n < p.loop.size(); ++n)
-    if (k < 4 && p.loop[n] == layout.node_point[layout.cell_nodes(c, k)])
+    if (k < 4 && p.loop[n] == layout.corner(c, k))
       p.corner_index[k++] = static_cast<int>(n);
     else
       for (int j = 0; j < 4; ++j)
-        if (p.loop[n] == layout.node_point[layout.cell_nodes(c, j)])
-          not_a_quad(c, "meets its nodes out of order");
+        if (p.loop[n] == layout.corner(c, j)) not_a_quad(c, "meets its nodes out of order");
   if (k != 4) not_a_quad(c, "does not pass through its four nodes");
   p.corner_index[4] = static_cast<int>(p.loop.size());
+}
+
+void invalidate(CellPatch& p, const std::string& why) {
+  p.valid = false;
+  p.problem = why;
+  p.loop.clear();
+  p.loop_triangle.clear();
+  p.loop_edge.clear();
+  p.neighbour = {};
+}
+
+/// The cell across each side; a side may run partly along the surface boundary (where arcs
+/// merged onto it) or along an invalid cell, but not along two different valid cells.
+void set_neighbours(const BarycentricSubdivision& bs, const CellPatches& out, int c, CellPatch& p) {
+  p.neighbour = {};
+  for (std::size_t n = 0; n < p.loop.size(); ++n) {
+    const int k = p.side_of(static_cast<int>(n));
+    const int u = bs.twin_triangle(p.loop_triangle[n], p.loop_edge[n]);
+    if (u < 0 || !out.cells[out.triangle_cell[u]].valid) continue;
+    const SideNeighbour nb{out.triangle_cell[u],
+                           out.half_edge_side(u, bs.twin_edge(p.loop_triangle[n], p.loop_edge[n]))};
+    if (p.neighbour[k].cell < 0)
+      p.neighbour[k] = nb;
+    else if (nb.cell != p.neighbour[k].cell || nb.side != p.neighbour[k].side)
+      not_a_quad(c, "has a side (" + std::to_string(k) + ") bordering more than one cell");
+  }
 }
 
 }  // namespace
@@ -86,9 +106,8 @@ int CellPatch::side_of(int i) const {
 CellPatches cell_patches(const BarycentricSubdivision& bs, const QuadLayout& layout) {
   const int n_cells = static_cast<int>(layout.cell_nodes.rows());
   if (static_cast<int>(layout.sector_cell.size()) != bs.n_triangles())
-    throw InvalidInput("param-relax: sector_cell has " +
-                       std::to_string(layout.sector_cell.size()) + " entries, expected " +
-                       std::to_string(bs.n_triangles()));
+    throw InvalidInput("param-relax: sector_cell has " + std::to_string(layout.sector_cell.size()) +
+                       " entries, expected " + std::to_string(bs.n_triangles()));
   CellPatches out;
   out.cells.resize(n_cells);
   out.half_edge_side = Eigen::MatrixXi::Constant(bs.n_triangles(), 3, -1);
@@ -100,26 +119,33 @@ CellPatches cell_patches(const BarycentricSubdivision& bs, const QuadLayout& lay
     for (int i = 0; i < 3; ++i)
       if (is_boundary_half_edge(bs, layout.sector_cell, s, i)) boundary[c].push_back({s, i});
   }
+  out.triangle_cell = layout.sector_cell;
   for (int c = 0; c < n_cells; ++c) {
-    if (layout.cell_nodes.row(c).minCoeff() < 0) not_a_quad(c, "has fewer than four corners");
     CellPatch& p = out.cells[c];
-    trace_loop(bs, layout, c, boundary[c], p);
-    for (std::size_t n = 0; n < p.loop.size(); ++n)
-      out.half_edge_side(p.loop_triangle[n], p.loop_edge[n]) = p.side_of(static_cast<int>(n));
+    try {
+      if (layout.cell_nodes.row(c).minCoeff() < 0) not_a_quad(c, "has fewer than four corners");
+      trace_loop(bs, layout, c, boundary[c], p);
+    } catch (const CellProblem& e) {
+      invalidate(p, e.what);
+    }
   }
-  for (int c = 0; c < n_cells; ++c) {
-    CellPatch& p = out.cells[c];
-    for (std::size_t n = 0; n < p.loop.size(); ++n) {
-      const int k = p.side_of(static_cast<int>(n));
-      const int u = bs.twin_triangle(p.loop_triangle[n], p.loop_edge[n]);
-      SideNeighbour nb;
-      if (u >= 0)
-        nb = {layout.sector_cell[u], out.half_edge_side(u, bs.twin_edge(p.loop_triangle[n],
-                                                                           p.loop_edge[n]))};
-      if (n == static_cast<std::size_t>(p.corner_index[k]))
-        p.neighbour[k] = nb;
-      else if (nb.cell != p.neighbour[k].cell || nb.side != p.neighbour[k].side)
-        not_a_quad(c, "has a side (" + std::to_string(k) + ") bordering more than one cell");
+  // Neighbours, until no more cells fall out (a cell bordering an invalid one stays valid, with
+  // no neighbour on that side).
+  for (bool changed = true; changed;) {
+    changed = false;
+    std::fill(out.half_edge_side.data(), out.half_edge_side.data() + out.half_edge_side.size(), -1);
+    for (auto& p : out.cells)
+      for (std::size_t n = 0; p.valid && n < p.loop.size(); ++n)
+        out.half_edge_side(p.loop_triangle[n], p.loop_edge[n]) = p.side_of(static_cast<int>(n));
+    for (int c = 0; c < n_cells; ++c) {
+      CellPatch& p = out.cells[c];
+      if (!p.valid) continue;
+      try {
+        set_neighbours(bs, out, c, p);
+      } catch (const CellProblem& e) {
+        invalidate(p, e.what);
+        changed = true;
+      }
     }
   }
   return out;

@@ -1,8 +1,6 @@
 #include "specquad/param/merged_arcs.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 
 namespace specquad::param {
 namespace {
@@ -75,12 +73,13 @@ int kept_at(const PointTriangles& pt, const std::vector<int>& cell, int x, int d
 
 /// Gives cell c the small triangles along one side of the tail, taken from whichever cell on
 /// either side of it keeps most of its own triangles at the node.
-bool unzip(const BarycentricSubdivision& bs, const PointTriangles& pt,
-           const std::vector<int>& tail, int c, std::vector<int>& cell) {
+bool unzip(const BarycentricSubdivision& bs, const PointTriangles& pt, const std::vector<int>& tail,
+           int c, std::vector<int>& cell) {
   if (tail.size() < 2) return false;
   std::vector<int> candidates;
   pt.for_each(tail.front(), [&](int s) {
-    if (cell[s] != c && std::find(candidates.begin(), candidates.end(), cell[s]) == candidates.end())
+    if (cell[s] != c &&
+        std::find(candidates.begin(), candidates.end(), cell[s]) == candidates.end())
       candidates.push_back(cell[s]);
   });
   int best_kept = 0;
@@ -88,7 +87,8 @@ bool unzip(const BarycentricSubdivision& bs, const PointTriangles& pt,
   for (int donor : candidates) {
     std::vector<int> strip = strip_of(bs, pt, tail, donor, cell);
     const int kept = kept_at(pt, cell, tail.back(), donor, strip);
-    if (!strip.empty() && kept > best_kept) best_kept = kept, best = std::move(strip);
+    const bool reaches = !strip.empty() && has_corner(bs, strip.back(), tail.back());
+    if (reaches && kept > best_kept) best_kept = kept, best = std::move(strip);
   }
   for (int s : best) cell[s] = c;
   return !best.empty();
@@ -114,10 +114,14 @@ std::vector<std::vector<int>> arc_paths(const mesh::EdgeTopology& topo, int n_ve
   return paths;
 }
 
-int unzip_merged_arcs(const BarycentricSubdivision& bs, const Eigen::MatrixXi& cell_arcs,
-                      const std::vector<std::vector<int>>& paths, QuadLayout& layout) {
+UnzipResult unzip_merged_arcs(const BarycentricSubdivision& bs, const Eigen::MatrixXi& cell_arcs,
+                              const std::vector<std::vector<int>>& paths, QuadLayout& layout) {
   const PointTriangles pt = point_triangles(bs);
-  int unzipped = 0;
+  UnzipResult r;
+  layout.corner_point.resize(layout.cell_nodes.rows(), 4);
+  for (Eigen::Index c = 0; c < layout.cell_nodes.rows(); ++c)
+    for (int k = 0; k < 4; ++k)
+      layout.corner_point(c, k) = layout.node_point[layout.cell_nodes(c, k)];
   for (Eigen::Index c = 0; c < layout.cell_nodes.rows(); ++c)
     for (int k = 0; k < 4; ++k) {
       const int x = layout.node_point[layout.cell_nodes(c, k)];
@@ -127,9 +131,15 @@ int unzip_merged_arcs(const BarycentricSubdivision& bs, const Eigen::MatrixXi& c
       const std::vector<int>& p = paths[a_prev];
       const std::vector<int>& q = paths[a_next];
       if (p.empty() || q.empty() || p.back() != x || q.back() != x) continue;
-      unzipped += unzip(bs, pt, common_tail(p, q), static_cast<int>(c), layout.sector_cell);
+      const std::vector<int> tail = common_tail(p, q);
+      if (unzip(bs, pt, tail, static_cast<int>(c), layout.sector_cell)) {
+        ++r.n_unzipped;
+      } else if (tail.size() >= 2) {
+        layout.corner_point(c, k) = tail.front();
+        r.moved_corner_points.push_back(tail.front());
+      }
     }
-  return unzipped;
+  return r;
 }
 
 }  // namespace specquad::param

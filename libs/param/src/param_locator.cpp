@@ -1,6 +1,7 @@
 #include "specquad/param/param_locator.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -48,6 +49,7 @@ ParamLocator::Hit ParamLocator::search(int cell, const Eigen::Vector2d& p) const
 }
 
 ParamLocator::Hit ParamLocator::locate(int cell, const Eigen::Vector2d& uv) const {
+  if (!patches_.cells[cell].valid) return {};
   Hit best = search(cell, uv);
   if (best.inside >= -1e-9) return best;
   // Beyond the cell's own triangles: look across each side, then across the next side.
@@ -77,10 +79,12 @@ Eigen::Vector3d ParamLocator::position(const Hit& h) const {
 }
 
 Distortion parametric_distortion(const BarycentricSubdivision& bs, const CellParameterisation& p,
-                                 int n_cells) {
+                                 const std::vector<char>& valid) {
+  const int n_cells = static_cast<int>(valid.size());
   Distortion d{Eigen::VectorXd::Zero(n_cells), 0};
   Eigen::VectorXd area = Eigen::VectorXd::Zero(n_cells);
   for (int s = 0; s < bs.n_triangles(); ++s) {
+    if (!valid[p.cell[s]]) continue;
     const Eigen::Vector3d a = bs.X.row(bs.T(s, 0)), b = bs.X.row(bs.T(s, 1)),
                           c = bs.X.row(bs.T(s, 2));
     const Eigen::Vector3d e1 = b - a, e2 = c - a;
@@ -104,7 +108,8 @@ Distortion parametric_distortion(const BarycentricSubdivision& bs, const CellPar
     d.per_cell(p.cell[s]) += A * std::min(ratio, 1e6);
     area(p.cell[s]) += A;
   }
-  for (int c = 0; c < n_cells; ++c) d.per_cell(c) = area(c) > 0 ? d.per_cell(c) / area(c) : 1.0;
+  for (int c = 0; c < n_cells; ++c)
+    d.per_cell(c) = valid[c] && area(c) > 0 ? d.per_cell(c) / area(c) : (valid[c] ? 1.0 : NAN);
   return d;
 }
 

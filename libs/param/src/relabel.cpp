@@ -20,10 +20,9 @@ CellParameterisation relabel(const CellPatches& patches, const std::vector<int>&
                              const CornerUV& uv) {
   CellParameterisation out{cell, uv};
   for (Eigen::Index s = 0; s < uv.rows(); ++s) {
-    for (int step = 0; step < 8; ++step) {
-      const Eigen::Vector2d centroid(
-          (out.uv(s, 0) + out.uv(s, 2) + out.uv(s, 4)) / 3.0,
-          (out.uv(s, 1) + out.uv(s, 3) + out.uv(s, 5)) / 3.0);
+    for (int step = 0; step < 8 && patches.cells[out.cell[s]].valid; ++step) {
+      const Eigen::Vector2d centroid((out.uv(s, 0) + out.uv(s, 2) + out.uv(s, 4)) / 3.0,
+                                     (out.uv(s, 1) + out.uv(s, 3) + out.uv(s, 5)) / 3.0);
       const int side = exit_side(centroid);
       if (side < 0) break;
       const SideNeighbour nb = patches.cells[out.cell[s]].neighbour[side];

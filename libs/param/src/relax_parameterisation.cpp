@@ -1,8 +1,6 @@
 #include "specquad/param/relax_parameterisation.hpp"
 
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
 
 #include <Eigen/LU>
 
@@ -42,20 +40,55 @@ std::vector<int> arc_curves(const LayoutContext& ctx, const std::vector<std::vec
   for (std::size_t a = 0; a < paths.size(); ++a) {
     int curve = -2;
     for (std::size_t i = 0; i + 1 < paths[a].size() && curve != -1; ++i) {
-      const int x = std::min(paths[a][i], paths[a][i + 1]), y = std::max(paths[a][i], paths[a][i + 1]);
+      const int x = std::min(paths[a][i], paths[a][i + 1]),
+                y = std::max(paths[a][i], paths[a][i + 1]);
       // A half curve edge joins a vertex x < nV to the midpoint y = nV + e of an edge at x.
       const int e = y - nv;
       const bool half = x < nv && e >= 0 && e < ctx.topo.E.rows() &&
                         (ctx.topo.E(e, 0) == x || ctx.topo.E(e, 1) == x) && ctx.curve_edge[e];
-      if (!half || (curve >= 0 && ctx.edge_curve[e] != curve)) curve = -1;
-      else curve = ctx.edge_curve[e];
+      if (!half || (curve >= 0 && ctx.edge_curve[e] != curve))
+        curve = -1;
+      else
+        curve = ctx.edge_curve[e];
     }
     out[a] = curve >= 0 ? curve : -1;
   }
   return out;
 }
 
+/// The relaxed position of a node: its corner located in every cell around it. Accepted only
+/// where the cells agree (within `tolerance`), all of them are parameterised, and each finds
+/// the corner inside its triangles; otherwise no hit (the node keeps its place).
+ParamLocator::Hit relaxed_node(const ParamLocator& locator, const LayoutContext& ctx, int node,
+                               double tolerance) {
+  ParamLocator::Hit first;
+  Eigen::Vector3d x0 = Eigen::Vector3d::Zero();
+  for (Eigen::Index c = 0; c < ctx.layout.cell_nodes.rows(); ++c)
+    for (int k = 0; k < 4; ++k) {
+      if (ctx.layout.cell_nodes(c, k) != node) continue;
+      if (!ctx.patches.cells[c].valid ||
+          ctx.layout.corner(static_cast<int>(c), k) != ctx.layout.node_point[node])
+        return {};
+      const ParamLocator::Hit h = locator.locate(static_cast<int>(c), square_corner(k));
+      if (h.triangle < 0 || h.inside < -1e-6) return {};
+      const Eigen::Vector3d x = locator.position(h);
+      if (first.triangle < 0)
+        first = h, x0 = x;
+      else if ((x - x0).norm() > tolerance)
+        return {};
+    }
+  return first;
+}
+
 }  // namespace
+
+double mean_arc_chord(const LayoutContext& ctx) {
+  double sum = 0.0;
+  for (Eigen::Index a = 0; a < ctx.arc_nodes.rows(); ++a)
+    sum += (ctx.node_position.row(ctx.arc_nodes(a, 0)) - ctx.node_position.row(ctx.arc_nodes(a, 1)))
+               .norm();
+  return ctx.arc_nodes.rows() > 0 ? sum / static_cast<double>(ctx.arc_nodes.rows()) : 1.0;
+}
 
 LayoutContext read_layout_context(const store::StateReader& msc) {
   if (msc.stage() != "extract-msc")
@@ -73,7 +106,8 @@ LayoutContext read_layout_context(const store::StateReader& msc) {
   const Eigen::VectorXi ce_curve = int_vector(*prep, "curve_edge_curve");
   for (Eigen::Index i = 0; i < ce.rows(); ++i) {
     const int e = ctx.topo.find(ce(i, 0), ce(i, 1));
-    if (e < 0) throw InvalidInput("prep state: curve edge " + std::to_string(i) + " is not an edge");
+    if (e < 0)
+      throw InvalidInput("prep state: curve edge " + std::to_string(i) + " is not an edge");
     ctx.curve_edge[e] = 1;
     ctx.edge_curve[e] = i < ce_curve.size() ? ce_curve(i) : -1;
   }
@@ -110,37 +144,42 @@ LayoutContext read_layout_context(const store::StateReader& msc) {
                                       offsets.as<std::int64_t>() + offsets.size());
   const auto paths = arc_paths(ctx.topo, static_cast<int>(ctx.V.rows()), off,
                                std::vector<int>(ids.data(), ids.data() + ids.size()));
-  ctx.n_tails_unzipped = unzip_merged_arcs(ctx.bs, ctx.cell_arcs, paths, ctx.layout);
+  const UnzipResult unzip = unzip_merged_arcs(ctx.bs, ctx.cell_arcs, paths, ctx.layout);
+  ctx.n_tails_unzipped = unzip.n_unzipped;
+  ctx.moved_corner_points = unzip.moved_corner_points;
   ctx.arc_curve = arc_curves(ctx, paths);
   ctx.patches = cell_patches(ctx.bs, ctx.layout);
   return ctx;
 }
 
+ParamLocator::Hit at_point(const LayoutContext& ctx, int x) {
+  for (int s = 0; s < ctx.bs.n_triangles(); ++s)
+    for (int i = 0; i < 3; ++i)
+      if (ctx.bs.T(s, i) == x) {
+        ParamLocator::Hit h{s, Eigen::Vector3d::Zero(), 0.0};
+        h.weights(i) = 1.0;
+        return h;
+      }
+  return {};
+}
+
 ParamLocator::Hit locate_node(const ParamLocator& locator, const LayoutContext& ctx, int node) {
   for (Eigen::Index c = 0; c < ctx.layout.cell_nodes.rows(); ++c)
     for (int k = 0; k < 4; ++k)
-      if (ctx.layout.cell_nodes(c, k) == node)
+      if (ctx.layout.cell_nodes(c, k) == node && ctx.patches.cells[c].valid &&
+          ctx.layout.corner(static_cast<int>(c), k) == ctx.layout.node_point[node])
         return locator.locate(static_cast<int>(c), square_corner(k));
   return {};
 }
 
-namespace {
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-}  // namespace
-
 RelaxedParameterisation relax_parameterisation(const LayoutContext& ctx, const RelaxOptions& o) {
   RelaxedParameterisation out;
-  double t0 = now();
-  auto lap = [&](const char* what) { if (std::getenv("SPECQUAD_PROFILE")) fprintf(stderr, "%s %.3f\n", what, now() - t0); t0 = now(); };
   const Eigen::MatrixXd w = harmonic_weights(ctx.bs);
-  lap("weights");
   const CornerUV initial = cell_parameterisation(ctx.bs, ctx.patches, w);
-  lap("cells");
-  const int n_cells = static_cast<int>(ctx.patches.cells.size());
+  std::vector<char> valid;
+  for (const auto& c : ctx.patches.cells) valid.push_back(c.valid);
   const Distortion d0 =
-      parametric_distortion(ctx.bs, CellParameterisation{ctx.layout.sector_cell, initial}, n_cells);
+      parametric_distortion(ctx.bs, CellParameterisation{ctx.layout.sector_cell, initial}, valid);
   out.distortion_initial = d0.per_cell;
   out.n_flipped_initial = d0.n_flipped;
 
@@ -148,28 +187,33 @@ RelaxedParameterisation relax_parameterisation(const LayoutContext& ctx, const R
   for (Eigen::Index n = 0; n < ctx.node_type.size(); ++n)
     if (ctx.node_type(n) == 0 && ctx.corner[ctx.node_cell(n)])
       in.fixed_points.push_back(ctx.layout.node_point[n]);
+  in.fixed_points.insert(in.fixed_points.end(), ctx.moved_corner_points.begin(),
+                         ctx.moved_corner_points.end());
   if (o.relax) {
     out.relaxation = seamless_relaxation(in);
   } else {
     out.relaxation.uv = initial;
-    out.relaxation.energy_initial = out.relaxation.energy_final = dirichlet_energy(ctx.bs, w, initial);
+    out.relaxation.energy_initial = out.relaxation.energy_final =
+        dirichlet_energy(ctx.bs, w, initial);
   }
-  lap("relax");
   out.param = relabel(ctx.patches, ctx.layout.sector_cell, out.relaxation.uv);
-  const Distortion d1 = parametric_distortion(ctx.bs, out.param, n_cells);
+  const Distortion d1 = parametric_distortion(ctx.bs, out.param, valid);
   out.distortion_final = d1.per_cell;
   out.n_flipped_final = d1.n_flipped;
 
-  lap("relabel+distortion");
   const ParamLocator locator(ctx.bs, ctx.patches, out.param);
   const auto n_nodes = ctx.node_type.size();
   out.node_position.resize(n_nodes, 3);
   out.node_face.resize(n_nodes);
   out.node_bary.resize(n_nodes, 3);
   out.node_move.resize(n_nodes);
+  const double tolerance = 0.05 * mean_arc_chord(ctx);
   for (Eigen::Index n = 0; n < n_nodes; ++n) {
-    const ParamLocator::Hit h = locate_node(locator, ctx, static_cast<int>(n));
-    if (h.triangle < 0) throw SolverError("param-relax: node " + std::to_string(n) + " lies in no cell");
+    ParamLocator::Hit h = relaxed_node(locator, ctx, static_cast<int>(n), tolerance);
+    if (h.triangle < 0) {
+      h = at_point(ctx, ctx.layout.node_point[n]);
+      ++out.n_nodes_kept;
+    }
     out.node_position.row(n) = locator.position(h).transpose();
     out.node_face(n) = h.triangle / 6;
     out.node_bary.row(n) =
@@ -177,7 +221,6 @@ RelaxedParameterisation relax_parameterisation(const LayoutContext& ctx, const R
             .transpose();
     out.node_move(n) = (out.node_position.row(n) - ctx.node_position.row(n)).norm();
   }
-  lap("nodes");
   return out;
 }
 

@@ -4,8 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 
 #include <Eigen/CholmodSupport>
@@ -36,6 +34,13 @@ PointCorners point_corners(const BarycentricSubdivision& bs) {
   return pc;
 }
 
+/// The first corner at x that lies in a valid cell, -1 if none.
+int first_valid_corner(const CellPatches& patches, const PointCorners& pc, int x) {
+  for (int i = pc.offsets[x]; i < pc.offsets[x + 1]; ++i)
+    if (patches.cells[patches.triangle_cell[pc.corners[i] / 3]].valid) return pc.corners[i];
+  return -1;
+}
+
 /// How each corner's cell frame relates to its point's master frame (the frame of the point's
 /// first corner), found by walking around the point across cell sides. A point where two walks
 /// disagree is singular: the transitions around it do not close.
@@ -48,21 +53,23 @@ Gluing glue(const BarycentricSubdivision& bs, const CellPatches& patches, const 
   Gluing g{std::vector<SquareMap>(3 * bs.n_triangles()), std::vector<char>(bs.n_points(), 0)};
   std::vector<char> seen(3 * bs.n_triangles(), 0);
   std::vector<int> queue;
+  auto valid = [&](int s) { return patches.cells[patches.triangle_cell[s]].valid; };
   for (int x = 0; x < bs.n_points(); ++x) {
-    if (pc.offsets[x] == pc.offsets[x + 1]) continue;
-    queue.assign(1, pc.corners[pc.offsets[x]]);
+    const int first = first_valid_corner(patches, pc, x);
+    if (first < 0) continue;
+    queue.assign(1, first);
     seen[queue[0]] = 1;
     for (std::size_t q = 0; q < queue.size(); ++q) {
       const int s = queue[q] / 3, i = queue[q] % 3;
       for (const int e : {i, (i + 2) % 3}) {  // the two edges of s at x
         const int u = bs.twin_triangle(s, e), ue = bs.twin_edge(s, e);
-        if (u < 0) continue;
+        if (u < 0 || !valid(u)) continue;
         const int corner = 3 * u + (e == i ? (ue + 1) % 3 : ue);
         const int side = patches.half_edge_side(s, e);
         const SquareMap m =
-            side < 0 ? g.corner_map[queue[q]]
-                     : g.corner_map[queue[q]].then(
-                           side_transition(side, patches.half_edge_side(u, ue)));
+            side < 0
+                ? g.corner_map[queue[q]]
+                : g.corner_map[queue[q]].then(side_transition(side, patches.half_edge_side(u, ue)));
         if (!seen[corner]) {
           seen[corner] = 1;
           g.corner_map[corner] = m;
@@ -186,7 +193,7 @@ void assemble(const RelaxationInput& in, const Gluing& g, const Constraints& c, 
   Eigen::Matrix2d Ma, Mb;
   Eigen::Vector2d ta, tb;
   for (int s = 0; s < bs.n_triangles(); ++s)
-    for (int i = 0; i < 3; ++i) {
+    for (int i = 0; i < 3 && in.patches->cells[in.patches->triangle_cell[s]].valid; ++i) {
       const double w = (*in.weights)(s, i);
       const int j = (i + 1) % 3, a = bs.T(s, i), b = bs.T(s, j);
       corner_affine(in, g, c, 3 * s + i, Ma, ta);
@@ -215,8 +222,8 @@ Eigen::VectorXd regularise(const RelaxationInput& in, const PointCorners& pc, co
   const int n = in.bs->n_points();
   Eigen::VectorXd q0 = Eigen::VectorXd::Zero(2 * n);
   for (int x = 0; x < n; ++x) {
-    if (pc.offsets[x] == pc.offsets[x + 1]) continue;
-    const int corner = pc.corners[pc.offsets[x]];
+    const int corner = first_valid_corner(*in.patches, pc, x);
+    if (corner < 0) continue;
     const Eigen::Vector2d uv = in.initial->block<1, 2>(corner / 3, 2 * (corner % 3)).transpose();
     q0.segment<2>(2 * x) = g.corner_map[corner].inverse().apply(uv);
   }
@@ -277,30 +284,22 @@ RelaxationResult seamless_relaxation(const RelaxationInput& in) {
   RelaxationResult r;
   const auto t0 = std::chrono::steady_clock::now();
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
-  if (const char* m = std::getenv("SPECQUAD_ORDERING")) {
-    solver.cholmod().nmethods = 1;
-    solver.cholmod().method[0].ordering = std::atoi(m);
-  }
-  solver.analyzePattern(sys.H);
-  const auto ta = std::chrono::steady_clock::now();
-  solver.factorize(sys.H);
-  if (std::getenv("SPECQUAD_PROFILE"))
-    fprintf(stderr, "analyse %.3f factor %.3f\n",
-            std::chrono::duration<double>(ta - t0).count(),
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - ta).count());
+  // AMD alone: on these 2D mesh systems METIS costs more to compute than it saves.
+  solver.cholmod().nmethods = 1;
+  solver.cholmod().method[0].ordering = CHOLMOD_AMD;
+  solver.compute(sys.H);
   if (solver.info() != Eigen::Success)
     throw SolverError("param-relax: the relaxation system (" + std::to_string(sys.H.rows()) +
                       " unknowns) is not positive definite; check the layout for cells with "
                       "self-adjacent sides");
   const Eigen::VectorXd q = solver.solve(sys.g);
-  r.solve_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  r.uv.resize(bs.n_triangles(), 6);
   Eigen::Matrix2d M;
   Eigen::Vector2d t;
+  r.uv = *in.initial;
   for (int s = 0; s < bs.n_triangles(); ++s)
-    for (int i = 0; i < 3; ++i) {
+    for (int i = 0; i < 3 && in.patches->cells[in.patches->triangle_cell[s]].valid; ++i) {
       const int x = bs.T(s, i);
       corner_affine(in, g, c, 3 * s + i, M, t);
       r.uv.block<1, 2>(s, 2 * i) = (M * q.segment<2>(2 * x) + t).transpose();

@@ -1,5 +1,7 @@
 #include "specquad/subdivide/resample_layout.hpp"
 
+#include <algorithm>
+#include <array>
 #include <map>
 
 #include "specquad/core/errors.hpp"
@@ -18,7 +20,7 @@ struct Builder {
   std::vector<int> vertex_curve;
   int n_missed = 0;
   double worst_miss = 0.0;
-  std::vector<int> node_vertex;               ///< #nodes
+  std::vector<int> node_vertex;                   ///< #nodes
   std::map<std::pair<int, int>, int> arc_vertex;  ///< (arc, index from its saddle) -> vertex
 
   int add(const Eigen::Vector3d& x, int f, const Eigen::Vector3d& b, int curve) {
@@ -29,8 +31,12 @@ struct Builder {
     return static_cast<int>(position.size()) - 1;
   }
 
-  /// A vertex at (u, v) of cell c.
+  int n_interpolated = 0;
+
+  /// A vertex at (u, v) of cell c; in a cell left out of the parameterisation, the Coons patch
+  /// of its (already sampled) sides.
   int sample(int c, const Eigen::Vector2d& uv, int curve) {
+    if (!ctx.patches.cells[c].valid) return add_interpolated(c, uv, curve);
     const param::ParamLocator::Hit h = locator.locate(c, uv);
     if (h.triangle < 0)
       throw SolverError("subdivide: cell " + std::to_string(c) + " has no point at (" +
@@ -41,6 +47,51 @@ struct Builder {
     }
     const Eigen::Vector3d w = h.weights.cwiseMax(0.0) / h.weights.cwiseMax(0.0).sum();
     return add(locator.position(h), h.triangle / 6, ctx.bs.face_coordinates(h.triangle, w), curve);
+  }
+
+  /// Position along side k of cell c at t in [0, 1] from corner k: the samples already taken
+  /// on the arc, else the chord between the nodes.
+  Eigen::Vector3d side_point(int c, int k, double t) {
+    const double x = t * n;
+    const int i = std::min(n - 1, static_cast<int>(x));
+    const Eigen::Vector3d a = position[side_vertex_or_chord(c, k, i)];
+    const Eigen::Vector3d b = position[side_vertex_or_chord(c, k, i + 1)];
+    return a + (x - i) * (b - a);
+  }
+  int side_vertex_or_chord(int c, int k, int i) {
+    const int a = ctx.cell_arcs(c, k);
+    const int from = ctx.layout.cell_nodes(c, k), to = ctx.layout.cell_nodes(c, (k + 1) % 4);
+    if (i == 0) return node_vertex[from];
+    if (i == n) return node_vertex[to];
+    const bool forward = ctx.arc_nodes(a, 0) == from;
+    const auto it = arc_vertex.find({a, forward ? i : n - i});
+    if (it != arc_vertex.end()) return it->second;
+    const double t = static_cast<double>(i) / n;
+    const int v = add((1 - t) * position[node_vertex[from]] + t * position[node_vertex[to]], -1,
+                      Eigen::Vector3d::Zero(), ctx.arc_curve[a]);
+    ++n_interpolated;
+    arc_vertex.emplace(std::make_pair(a, forward ? i : n - i), v);
+    return v;
+  }
+  int add_interpolated(int c, const Eigen::Vector2d& uv, int curve) {
+    const double u = uv.x(), v = uv.y();
+    const bool on_side = u <= 0 || u >= 1 || v <= 0 || v >= 1;
+    Eigen::Vector3d x;
+    if (on_side) {
+      const int k = v <= 0 ? 0 : u >= 1 ? 1 : v >= 1 ? 2 : 3;
+      const double t = k == 0 ? u : k == 1 ? v : k == 2 ? 1 - u : 1 - v;
+      x = side_point(c, k, t);
+    } else {  // Coons: sides blended, corners subtracted
+      const Eigen::Vector3d p00 = position[node_vertex[ctx.layout.cell_nodes(c, 0)]];
+      const Eigen::Vector3d p10 = position[node_vertex[ctx.layout.cell_nodes(c, 1)]];
+      const Eigen::Vector3d p11 = position[node_vertex[ctx.layout.cell_nodes(c, 2)]];
+      const Eigen::Vector3d p01 = position[node_vertex[ctx.layout.cell_nodes(c, 3)]];
+      x = (1 - v) * side_point(c, 0, u) + v * side_point(c, 2, 1 - u) +
+          (1 - u) * side_point(c, 3, 1 - v) + u * side_point(c, 1, v) -
+          ((1 - u) * (1 - v) * p00 + u * (1 - v) * p10 + u * v * p11 + (1 - u) * v * p01);
+    }
+    ++n_interpolated;
+    return add(x, -1, Eigen::Vector3d::Zero(), curve);
   }
 
   /// Vertex i (0..n) along side k of cell c, counted from corner k.
@@ -76,10 +127,9 @@ void add_nodes(Builder& b, const Eigen::MatrixXd& node_position) {
   const param::ParamLocator& loc = b.locator;
   for (Eigen::Index node = 0; node < node_position.rows(); ++node) {
     const param::ParamLocator::Hit h = param::locate_node(loc, ctx, static_cast<int>(node));
-    const Eigen::Vector3d w = h.triangle >= 0
-                                  ? Eigen::Vector3d(h.weights.cwiseMax(0.0) /
-                                                    h.weights.cwiseMax(0.0).sum())
-                                  : Eigen::Vector3d(1, 0, 0);
+    const Eigen::Vector3d w =
+        h.triangle >= 0 ? Eigen::Vector3d(h.weights.cwiseMax(0.0) / h.weights.cwiseMax(0.0).sum())
+                        : Eigen::Vector3d(1, 0, 0);
     const int f = h.triangle >= 0 ? h.triangle / 6 : 0;
     const Eigen::Vector3d bary =
         h.triangle >= 0 ? ctx.bs.face_coordinates(h.triangle, w) : Eigen::Vector3d(1, 0, 0);
@@ -96,7 +146,8 @@ void add_curve_edges(const Builder& b, const std::vector<std::array<int, 3>>& ed
     m.curve_edges.row(i) << edges[i][0], edges[i][1];
     m.curve_edge_curve(i) = edges[i][2];
   }
-  for (std::uint8_t k : b.ctx.curve_kind) m.curve_kind.push_back(static_cast<quadmesh::CurveKind>(k));
+  for (std::uint8_t k : b.ctx.curve_kind)
+    m.curve_kind.push_back(static_cast<quadmesh::CurveKind>(k));
 }
 
 }  // namespace
@@ -106,27 +157,35 @@ quadmesh::QuadMesh resample_layout(const param::LayoutContext& ctx,
                                    const Eigen::MatrixXd& node_position, int n,
                                    SurfacePoints* points) {
   if (n < 1) throw InvalidInput("subdivide: --resample must be at least 1");
-  Builder b{ctx, param::ParamLocator(ctx.bs, ctx.patches, param), n, {}, {}, {}, {}, 0, 0.0, {},
-            {}};
+  Builder b{ctx, param::ParamLocator(ctx.bs, ctx.patches, param), n, {}, {}, {}, {}, 0, 0.0, {}, {},
+            0};
   add_nodes(b, node_position);
   const auto n_cells = static_cast<int>(ctx.patches.cells.size());
   std::vector<std::array<int, 4>> quads;
   std::vector<std::array<int, 3>> curve_edges;  // (a, b, curve), each once
-  for (int c = 0; c < n_cells; ++c) {
+  // Valid cells first, so that an invalid cell finds the arcs it shares with them sampled.
+  std::vector<int> order;
+  for (int pass = 0; pass < 2; ++pass)
+    for (int c = 0; c < n_cells; ++c)
+      if (ctx.patches.cells[c].valid == (pass == 0)) order.push_back(c);
+  quads.resize(static_cast<std::size_t>(n_cells) * n * n);
+  for (int c : order) {
     std::vector<int> grid((n + 1) * (n + 1));
     for (int j = 0; j <= n; ++j)
       for (int i = 0; i <= n; ++i) grid[j * (n + 1) + i] = grid_vertex(b, c, i, j);
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i)
-        quads.push_back({grid[j * (n + 1) + i], grid[j * (n + 1) + i + 1],
-                         grid[(j + 1) * (n + 1) + i + 1], grid[(j + 1) * (n + 1) + i]});
+        quads[(static_cast<std::size_t>(c) * n + j) * n + i] = {
+            grid[j * (n + 1) + i], grid[j * (n + 1) + i + 1], grid[(j + 1) * (n + 1) + i + 1],
+            grid[(j + 1) * (n + 1) + i]};
     for (int k = 0; k < 4; ++k) {
       const int a = ctx.cell_arcs(c, k);
       const param::SideNeighbour nb = ctx.patches.cells[c].neighbour[k];
       // Each curve side once: from the cell with the lower id (or the only cell).
       if (ctx.arc_curve[a] < 0 || (nb.cell >= 0 && nb.cell < c)) continue;
       for (int i = 0; i < n; ++i)
-        curve_edges.push_back({b.side_vertex(c, k, i), b.side_vertex(c, k, i + 1), ctx.arc_curve[a]});
+        curve_edges.push_back(
+            {b.side_vertex(c, k, i), b.side_vertex(c, k, i + 1), ctx.arc_curve[a]});
     }
   }
   quadmesh::QuadMesh m;
@@ -136,18 +195,21 @@ quadmesh::QuadMesh resample_layout(const param::LayoutContext& ctx,
   for (std::size_t q = 0; q < quads.size(); ++q)
     m.Q.row(q) << quads[q][0], quads[q][1], quads[q][2], quads[q][3];
   add_curve_edges(b, curve_edges, m);
-  m.vertex_curve = Eigen::Map<const Eigen::VectorXi>(b.vertex_curve.data(),
-                                                     static_cast<Eigen::Index>(b.vertex_curve.size()));
+  m.vertex_curve = Eigen::Map<const Eigen::VectorXi>(
+      b.vertex_curve.data(), static_cast<Eigen::Index>(b.vertex_curve.size()));
   std::vector<int> corners;
   for (Eigen::Index node = 0; node < ctx.node_type.size(); ++node)
     if (ctx.node_type(node) == 0 && ctx.corner[ctx.node_cell(node)])
       corners.push_back(b.node_vertex[node]);
-  m.corners = Eigen::Map<const Eigen::VectorXi>(corners.data(), static_cast<Eigen::Index>(corners.size()));
+  m.corners =
+      Eigen::Map<const Eigen::VectorXi>(corners.data(), static_cast<Eigen::Index>(corners.size()));
   if (points) {
-    points->face = Eigen::Map<const Eigen::VectorXi>(b.face.data(), static_cast<Eigen::Index>(b.face.size()));
+    points->face =
+        Eigen::Map<const Eigen::VectorXi>(b.face.data(), static_cast<Eigen::Index>(b.face.size()));
     points->bary.resize(static_cast<Eigen::Index>(b.bary.size()), 3);
     for (std::size_t v = 0; v < b.bary.size(); ++v) points->bary.row(v) = b.bary[v].transpose();
     points->n_missed = b.n_missed;
+    points->n_interpolated = b.n_interpolated;
     points->worst_miss = b.worst_miss;
   }
   return m;

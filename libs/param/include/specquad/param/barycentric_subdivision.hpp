@@ -16,8 +16,8 @@ namespace specquad::param {
 /// edge i+1; edge i runs from corner i to corner i+1.
 struct BarycentricSubdivision {
   int n_vertices = 0, n_edges = 0, n_faces = 0;
-  Eigen::MatrixXd X;  ///< (nV + nE + nF) x 3, in the mesh's coordinates
-  Eigen::MatrixXi T;  ///< 6 nF x 3
+  Eigen::MatrixXd X;              ///< (nV + nE + nF) x 3, in the mesh's coordinates
+  Eigen::MatrixXi T;              ///< 6 nF x 3
   Eigen::MatrixXi twin_triangle;  ///< 6 nF x 3: small triangle across edge i, -1 on the boundary
   Eigen::MatrixXi twin_edge;      ///< 6 nF x 3: that triangle's edge index
   Eigen::MatrixXi F;              ///< the mesh's faces (for face coordinates)

@@ -19,7 +19,8 @@ Eigen::MatrixXd harmonic_weights(const BarycentricSubdivision& bs, double min_we
 /// u0 v0 u1 v1 u2 v2.
 using CornerUV = Eigen::MatrixXd;
 
-/// The independent per-cell maps. Throws SolverError naming the cell if a solve fails.
+/// The independent per-cell maps (zero for invalid cells). Throws SolverError naming the cell if
+/// a solve fails.
 CornerUV cell_parameterisation(const BarycentricSubdivision& bs, const CellPatches& patches,
                                const Eigen::MatrixXd& weights);
 

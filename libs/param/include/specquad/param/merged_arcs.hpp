@@ -19,10 +19,18 @@ std::vector<std::vector<int>> arc_paths(const mesh::EdgeTopology& topo, int n_ve
                                         const std::vector<std::int64_t>& offsets,
                                         const std::vector<int>& point_ids);
 
+struct UnzipResult {
+  int n_unzipped = 0;
+  /// Merge points made corners instead, where no cell along the tail can spare its last
+  /// small triangle at the node (an acute corner with one triangle, say): the pinched cell's
+  /// corner moves to the merge point (layout.corner_point), which param-relax then holds fixed.
+  std::vector<int> moved_corner_points;
+};
+
 /// Relabels layout.sector_cell so that no cell is pinched at an extremum corner by a merged
-/// pair of arcs. cell_arcs is #C x 4 (arc k joins corners k and k+1). Returns the number of
-/// tails unzipped.
-int unzip_merged_arcs(const BarycentricSubdivision& bs, const Eigen::MatrixXi& cell_arcs,
-                      const std::vector<std::vector<int>>& paths, QuadLayout& layout);
+/// pair of arcs, or moves the corner (see UnzipResult). cell_arcs is #C x 4 (arc k joins
+/// corners k and k+1).
+UnzipResult unzip_merged_arcs(const BarycentricSubdivision& bs, const Eigen::MatrixXi& cell_arcs,
+                              const std::vector<std::vector<int>>& paths, QuadLayout& layout);
 
 }  // namespace specquad::param

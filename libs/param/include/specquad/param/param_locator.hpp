@@ -35,7 +35,7 @@ class ParamLocator {
   ParamLocator(const BarycentricSubdivision& bs, const CellPatches& patches,
                const CellParameterisation& param);
   /// The surface point at (u, v) of `cell` (looking into neighbouring cells when (u, v) lies
-  /// beyond the triangles of the cell itself).
+  /// beyond the triangles of the cell itself). No hit (triangle -1) in an invalid cell.
   Hit locate(int cell, const Eigen::Vector2d& uv) const;
   /// Its position (the subdivision's coordinates).
   Eigen::Vector3d position(const Hit& h) const;
@@ -50,12 +50,13 @@ class ParamLocator {
 
 /// Per cell, the area-weighted mean over its small triangles of the conformal distortion
 /// sigma_max / sigma_min of the map surface -> square (1 = conformal). Also counts small
-/// triangles whose image is flipped (negative orientation).
+/// triangles whose image is flipped (negative orientation). Invalid cells (valid[c] == 0) are
+/// skipped and get NaN.
 struct Distortion {
   Eigen::VectorXd per_cell;
   int n_flipped = 0;
 };
 Distortion parametric_distortion(const BarycentricSubdivision& bs, const CellParameterisation& p,
-                                 int n_cells);
+                                 const std::vector<char>& valid);
 
 }  // namespace specquad::param

@@ -18,11 +18,11 @@ struct LayoutContext {
   Eigen::MatrixXd V;  ///< prep V (normalised coordinates)
   Eigen::MatrixXi F;
   mesh::EdgeTopology topo;
-  std::vector<char> curve_edge;   ///< #E
-  std::vector<int> edge_curve;    ///< #E: curve id of a curve edge, -1 elsewhere
+  std::vector<char> curve_edge;          ///< #E
+  std::vector<int> edge_curve;           ///< #E: curve id of a curve edge, -1 elsewhere
   std::vector<std::uint8_t> curve_kind;  ///< per curve id: 0 boundary, 1 feature
-  std::vector<int> arc_curve;     ///< #A: the curve an arc runs along, -1 for interior arcs
-  std::vector<char> corner;       ///< #V: prep corner
+  std::vector<int> arc_curve;            ///< #A: the curve an arc runs along, -1 for interior arcs
+  std::vector<char> corner;              ///< #V: prep corner
   Eigen::VectorXi node_type, node_cell, node_curve;
   Eigen::MatrixXd node_position;  ///< as extract-msc placed them
   Eigen::MatrixXi cell_arcs;      ///< #C x 4
@@ -31,7 +31,8 @@ struct LayoutContext {
   BarycentricSubdivision bs;
   QuadLayout layout;
   CellPatches patches;
-  int n_tails_unzipped = 0;  ///< merged arc pairs separated (merged_arcs.hpp)
+  int n_tails_unzipped = 0;              ///< merged arc pairs separated (merged_arcs.hpp)
+  std::vector<int> moved_corner_points;  ///< corners moved to merge points (held fixed)
 };
 
 /// Reads the msc state's layout and the prep state's mesh and curves, and builds the patches.
@@ -40,13 +41,16 @@ struct LayoutContext {
 LayoutContext read_layout_context(const store::StateReader& msc);
 
 struct RelaxedParameterisation {
-  CellParameterisation param;  ///< relabelled, relaxed
+  CellParameterisation param;     ///< relabelled, relaxed
   Eigen::MatrixXd node_position;  ///< #nodes x 3, normalised coordinates, on the surface
   Eigen::VectorXi node_face;      ///< #nodes: face of the input mesh holding the node
   Eigen::MatrixXd node_bary;      ///< #nodes x 3: barycentric coordinates in it
   Eigen::VectorXd node_move;      ///< #nodes: distance from extract-msc's position
   Eigen::VectorXd distortion_initial, distortion_final;  ///< per cell
   int n_flipped_initial = 0, n_flipped_final = 0;
+  /// Nodes left where extract-msc put them: the cells around them disagree about where their
+  /// corner lies (or one is not parameterised).
+  int n_nodes_kept = 0;
   RelaxationResult relaxation;
 };
 
@@ -59,7 +63,14 @@ struct RelaxOptions {
 /// Runs both steps on the context.
 RelaxedParameterisation relax_parameterisation(const LayoutContext& ctx, const RelaxOptions& o);
 
-/// The point of cell `c`'s corner k: where a node sits in the parameterisation.
+/// Mean distance between the two nodes of an arc (normalised units).
+double mean_arc_chord(const LayoutContext& ctx);
+
+/// Where a node sits in the parameterisation: the corner of a valid cell at it (no hit if every
+/// cell at the node is invalid).
 ParamLocator::Hit locate_node(const ParamLocator& locator, const LayoutContext& ctx, int node);
+
+/// A hit exactly on subdivision point x (any small triangle with that corner).
+ParamLocator::Hit at_point(const LayoutContext& ctx, int x);
 
 }  // namespace specquad::param

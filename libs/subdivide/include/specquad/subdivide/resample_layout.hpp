@@ -10,10 +10,13 @@ namespace specquad::subdivide {
 
 /// Where each vertex of the mesh lies on the input surface.
 struct SurfacePoints {
-  Eigen::VectorXi face;  ///< #V: face of the prep mesh
-  Eigen::MatrixXd bary;  ///< #V x 3: barycentric coordinates in it
-  int n_missed = 0;      ///< samples found only approximately (outside every small triangle)
+  Eigen::VectorXi face;     ///< #V: face of the prep mesh
+  Eigen::MatrixXd bary;     ///< #V x 3: barycentric coordinates in it
+  int n_missed = 0;         ///< samples found only approximately (outside every small triangle)
   double worst_miss = 0.0;  ///< most negative barycentric weight among them
+  /// Samples of cells left out of the parameterisation, interpolated from their sides (face
+  /// -1; not on the surface until projected).
+  int n_interpolated = 0;
 };
 
 /// Samples the parameterisation. `node_position` (#nodes x 3, normalised) are param-relax's

@@ -1,0 +1,91 @@
+"""param-relax, subdivide and mesh-report end to end (quad-mesh issue, 'What must be shown')."""
+import json
+import math
+
+from harness import expect, expect_equal, expected_failure, load_npy, metrics, run
+import harness
+
+
+def example_args(model):
+    """prep-features arguments from examples/<model>/model.mk (LAMBDA, QUADS, DENSITY, ...)."""
+    args = []
+    mk = (harness.SOURCE / "examples" / model / "model.mk").read_text()
+    flags = {"LAMBDA": "--lambda", "QUADS": "--target-quads", "FEATURE_ANGLE": "--feature-angle",
+             "DENSITY": "--density"}
+    for line in mk.splitlines():
+        for var, flag in flags.items():
+            if line.startswith(var + " ?="):
+                args += [flag, line.split("=", 1)[1].strip()]
+    return args
+
+
+def quad_chain(model, *prep_args, tag="", subdivide_args=()):
+    """Every stage from prep to quad, then mesh-report; returns (out dir, report metrics)."""
+    out = harness.OUT / (model + tag)
+    names = ("prep", "ops", "qe", "msc", "param", "quad")
+    s = {n: out / n for n in names}
+    run("prep-features", "--mesh", harness.example(model), "--out", s["prep"], *prep_args)
+    run("build-operators", "--in", s["prep"], "--out", s["ops"])
+    run("solve-qe", "--in", s["ops"], "--out", s["qe"])
+    run("extract-msc", "--in", s["qe"], "--out", s["msc"])
+    run("param-relax", "--in", s["msc"], "--out", s["param"])
+    run("subdivide", "--in", s["param"], "--out", s["quad"], *subdivide_args)
+    run("mesh-report", "--in", s["quad"], "--out", out / "report.json", "--quiet")
+    return out, json.loads((out / "report.json").read_text())["metrics"]
+
+
+def square_boundary_distance(out):
+    """Largest distance of a curve vertex of the quad mesh from the square's boundary lines."""
+    _, shape, v = load_npy(out / "quad" / "V.npy")
+    _, _, curve = load_npy(out / "quad" / "vertex_curve.npy")
+    xs, ys = v[0::3], v[1::3]
+    lo_x, hi_x, lo_y, hi_y = min(xs), max(xs), min(ys), max(ys)
+    worst = 0.0
+    for i, c in enumerate(curve):
+        if c >= 0:
+            worst = max(worst, min(abs(xs[i] - lo_x), abs(xs[i] - hi_x), abs(ys[i] - lo_y),
+                                   abs(ys[i] - hi_y)))
+    return worst
+
+
+def check_square(levels_args, expected_quads, tag):
+    k = 4 * math.pi
+    out, r = quad_chain("square", "--lambda", -k * k, tag=tag, subdivide_args=levels_args)
+    expect_equal(r["n_quads"], expected_quads, "square quads")
+    expect(r["pure_quad"], "square: pure quad")
+    expect_equal(r["n_singularities"], 0, "square singularities")
+    expect(r["min_scaled_jacobian"] > 0.9, f"square min scaled Jacobian {r['min_scaled_jacobian']}")
+    expect(square_boundary_distance(out) < 1e-12, "square: boundary vertices off the square")
+    expect(r["feature_alignment_fraction"] >= 0.99, "square: boundary alignment")
+    p = metrics(out / "param")
+    expect_equal(p["n_singular_points"], 0, "square: singular points of the parameterisation")
+    expect(p["distortion_mean"] < 1.05, f"square: mean distortion {p['distortion_mean']}")
+    expect_equal(p["n_flipped_triangles"], 0, "square: flipped triangles")
+
+
+def case_square_64_quads():
+    check_square((), 64, "")
+
+
+def case_square_resample_2():
+    check_square(("--resample", "2"), 256, "-r2")
+
+
+def case_star_pure_quad_no_inversion():
+    out, r = quad_chain("star", *example_args("star"))
+    print(f"star: {r['n_quads']} quads, {r['n_singularities']} singularities, min SJ "
+          f"{r['min_scaled_jacobian']:.3f}, alignment {r['feature_alignment_fraction']:.3f}, "
+          f"Hausdorff {r['hausdorff_fraction_of_diagonal']:.4f}, size fidelity "
+          f"{r['size_rms_log2_ratio']:.3f}")
+    expect(r["pure_quad"], "star: pure quad")
+    expect_equal(r["n_inverted_quads"], 0, "star inverted quads")
+    expect(r["feature_alignment_fraction"] >= 0.99, "star: boundary alignment")
+    p = metrics(out / "param")
+    expect(p["n_cells_parameterised"] >= 0.95 * p["n_cells"], "star: cells parameterised")
+
+
+@expected_failure("min scaled Jacobian 0.13 on star: cells at the star's tips, where merged "
+                  "arcs leave cells out of the parameterisation, keep the layout's shape")
+def case_star_min_scaled_jacobian_target():
+    _, r = quad_chain("star", *example_args("star"), tag="-sj")
+    expect(r["min_scaled_jacobian"] >= 0.3, f"star min scaled Jacobian {r['min_scaled_jacobian']}")
