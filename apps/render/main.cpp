@@ -87,7 +87,11 @@ void run(const Args& a) {
   timer.start("read");
   Picture p;
   if (!a.mesh.empty()) {
-    c.model = std::filesystem::path(a.mesh).stem().string();
+    // A mesh inside a state (an msc state's layout.obj) is named after the state's model.
+    const std::filesystem::path dir = std::filesystem::absolute(a.mesh).parent_path();
+    c.model = std::filesystem::exists(dir / "manifest.json")
+                  ? dir.parent_path().filename().string()
+                  : std::filesystem::path(a.mesh).stem().string();
     p = quad_picture(read_obj(a.mesh), c);
   } else {
     p = state_picture(a, c);

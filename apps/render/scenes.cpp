@@ -149,11 +149,12 @@ Picture density_picture(const Surface& s, const Context& c) {
                      num(lo) + ", " + num(hi) + "]");
   add_curves(p.scene, s, kCurve, 0.6 * line_width(c));
   finish_labels(p.labels, c);
-  const bool flat = !(hi > lo);
-  p.bar = render::ColorBar{
-      flat ? std::function<Rgb(double)>([](double) { return render::sequential_map(0.5); })
-           : std::function<Rgb(double)>(render::sequential_map),
-      "r", num(lo), num((lo + hi) / 2), num(hi)};
+  if (hi > lo) {
+    p.bar = render::ColorBar{render::sequential_map, "r", num(lo), num((lo + hi) / 2), num(hi)};
+  } else {
+    p.bar = render::ColorBar{[](double) { return render::sequential_map(0.5); }, "r", "",
+                             num(lo) + " (uniform)", ""};
+  }
   return p;
 }
 
@@ -165,9 +166,9 @@ Picture msc_picture(const Surface& s, const Complex& k, const Context& c) {
   const std::vector<int> color = cell_colors(s.F, k.sector_cell, k.n_cells);
   Picture p{{}, header(c, "Morse-Smale complex cells"), {}};
   for (Eigen::Index t = 0; t < s.F.rows(); ++t) {
-    const Vector3d n = (s.V.row(s.F(t, 1)) - s.V.row(s.F(t, 0)))
-                           .cross(s.V.row(s.F(t, 2)) - s.V.row(s.F(t, 0)))
-                           .transpose();
+    const Vector3d a = s.V.row(s.F(t, 0)).transpose();
+    const Vector3d n = (Vector3d(s.V.row(s.F(t, 1)).transpose()) - a)
+                           .cross(Vector3d(s.V.row(s.F(t, 2)).transpose()) - a);
     for (int q = 0; q < 6; ++q) {
       const int cell = k.sector_cell[6 * t + q];
       const Rgb col =
@@ -187,7 +188,8 @@ Picture quad_picture(const DisplayMesh& m, const Context& c) {
   for (const auto& f : m.faces) {
     Vector3d n = Vector3d::Zero();  // Newell's normal of the polygon
     for (std::size_t i = 0; i < f.size(); ++i)
-      n += Vector3d(m.V.row(f[i])).cross(Vector3d(m.V.row(f[(i + 1) % f.size()])));
+      n += Vector3d(m.V.row(f[i]).transpose())
+               .cross(Vector3d(m.V.row(f[(i + 1) % f.size()]).transpose()));
     for (std::size_t i = 1; i + 1 < f.size(); ++i)
       p.scene.add_flat_triangle(m.V.row(f[0]).transpose(), m.V.row(f[i]).transpose(),
                                 m.V.row(f[i + 1]).transpose(), kQuadFace, n);

@@ -3,7 +3,8 @@
 namespace specquad::render {
 namespace {
 
-// The glyphs of ASCII 32..126: seven rows of five columns each, top row first, '#' set.
+// The glyphs of ASCII 32..126: seven rows of five columns each, top row first, '#' set. The
+// letters with descenders (g j p q y) are drawn lower (descender_shift()).
 constexpr const char* kGlyphs[95] = {
     "..... ..... ..... ..... ..... ..... .....",  // ' '
     "..#.. ..#.. ..#.. ..#.. ..#.. ..... ..#..",  // '!'
@@ -76,7 +77,7 @@ constexpr const char* kGlyphs[95] = {
     "....# ....# .##.# #..## #...# #...# .####",  // 'd'
     "..... ..... .###. #...# ##### #.... .###.",  // 'e'
     "..##. .#..# .#... ###.. .#... .#... .#...",  // 'f'
-    "..... .#### #...# #...# .#### ....# .###.",  // 'g'
+    ".#### #...# #...# #...# .#### ....# .###.",  // 'g'
     "#.... #.... #.##. ##..# #...# #...# #...#",  // 'h'
     "..#.. ..... .##.. ..#.. ..#.. ..#.. .###.",  // 'i'
     "...#. ..... ..##. ...#. ...#. #..#. .##..",  // 'j'
@@ -85,8 +86,8 @@ constexpr const char* kGlyphs[95] = {
     "..... ..... ##.#. #.#.# #.#.# #...# #...#",  // 'm'
     "..... ..... #.##. ##..# #...# #...# #...#",  // 'n'
     "..... ..... .###. #...# #...# #...# .###.",  // 'o'
-    "..... ..... ####. #...# ####. #.... #....",  // 'p'
-    "..... ..... .##.# #..## .#### ....# ....#",  // 'q'
+    "####. #...# #...# #...# ####. #.... #....",  // 'p'
+    ".#### #...# #...# #...# .#### ....# ....#",  // 'q'
     "..... ..... #.##. ##..# #.... #.... #....",  // 'r'
     "..... ..... .###. #.... .###. ....# ####.",  // 's'
     ".#... .#... ###.. .#... .#... .#..# ..##.",  // 't'
@@ -94,13 +95,19 @@ constexpr const char* kGlyphs[95] = {
     "..... ..... #...# #...# #...# .#.#. ..#..",  // 'v'
     "..... ..... #...# #...# #.#.# #.#.# .#.#.",  // 'w'
     "..... ..... #...# .#.#. ..#.. .#.#. #...#",  // 'x'
-    "..... ..... #...# #...# .#### ....# .###.",  // 'y'
+    "#...# #...# #...# #...# .#### ....# .###.",  // 'y'
     "..... ..... ##### ...#. ..#.. .#... #####",  // 'z'
     "...#. ..#.. ..#.. .#... ..#.. ..#.. ...#.",  // '{'
     "..#.. ..#.. ..#.. ..#.. ..#.. ..#.. ..#..",  // '|'
     ".#... ..#.. ..#.. ...#. ..#.. ..#.. .#...",  // '}'
     "..... ..... .#... #.#.# ...#. ..... .....",  // '~'
 };
+
+/// Rows a glyph is drawn below the line's top: g, p, q, y hang two rows, j one.
+int descender_shift(char c) {
+  if (c == 'g' || c == 'p' || c == 'q' || c == 'y') return 2;
+  return c == 'j' ? 1 : 0;
+}
 
 }  // namespace
 
@@ -109,7 +116,7 @@ int text_width(const std::string& text, int scale) {
 }
 
 int line_height(int scale) {
-  return 9 * scale;
+  return 11 * scale;
 }
 
 bool glyph_pixel(char c, int column, int row) {
@@ -123,7 +130,8 @@ void draw_text(Image& image, int x, int y, const std::string& text, int scale, c
     for (int row = 0; row < 7; ++row)
       for (int col = 0; col < 5; ++col)
         if (glyph_pixel(text[i], col, row)) {
-          const int px = x + (static_cast<int>(i) * 6 + col) * scale, py = y + row * scale;
+          const int px = x + (static_cast<int>(i) * 6 + col) * scale;
+          const int py = y + (row + descender_shift(text[i])) * scale;
           image.fill_rect(px, py, px + scale, py + scale, color);
         }
 }

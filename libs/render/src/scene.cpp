@@ -79,10 +79,10 @@ std::vector<Eigen::Vector3d> Scene::all_points() const {
 
 float lambert(const Eigen::Vector3d& n, const Camera& camera) {
   const Eigen::Vector3d light =
-      (0.86 * camera.towards_camera() + 0.43 * camera.up() - 0.26 * camera.right()).normalized();
+      (0.9 * camera.towards_camera() + 0.4 * camera.up() - 0.1 * camera.right()).normalized();
   const double len = n.norm();
   const double cosine = len > 0 ? std::abs(n.dot(light)) / len : 1.0;
-  return static_cast<float>(std::min(1.0, 0.35 + 0.75 * cosine));
+  return static_cast<float>(std::min(1.0, 0.5 + 0.6 * cosine));
 }
 
 View chosen_view(const Scene& scene, const RenderOptions& options) {

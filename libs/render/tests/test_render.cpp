@@ -142,7 +142,7 @@ TEST_CASE("colour bar shows its map's ends", "[render]") {
   Image img(120, 200, rgb8(255, 255, 255));
   const ColorBar bar{sequential_map, "r", "1", "2", "3"};
   draw_colorbar(img, 10, 10, 180, bar, 1);
-  CHECK(close(img.at(14, 22), sequential_map(1), 0.03f));
+  CHECK(close(img.at(14, 10 + line_height(1) + 5), sequential_map(1), 0.03f));
   CHECK(close(img.at(14, 184), sequential_map(0), 0.03f));
   CHECK(colorbar_width(bar, 1) > 8);
 }

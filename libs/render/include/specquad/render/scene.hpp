@@ -4,9 +4,11 @@
 // against the surface with a tolerance, raster.hpp), supersampled and box-filtered down.
 //
 // Light: one directional light fixed to the camera, from the viewer's upper left (direction
-// towards the light = 0.86 back + 0.43 up - 0.26 right in camera axes), intensity
-// min(1, 0.35 + 0.75 |n . l|): a face turned to the viewer keeps its colour, faces at different
-// angles get different shades, back faces are lit like front faces.
+// towards the light = 0.9 back + 0.4 up - 0.1 right in camera axes, normalised), intensity
+// min(1, 0.5 + 0.6 |n . l|): a face turned to the viewer keeps its colour, faces at different
+// angles get different shades (a cube's three visible faces in the three-quarter view: 0.98,
+// 0.82, 0.65), never so dark that a colour map becomes unreadable; back faces are lit like front
+// faces.
 
 #include <array>
 #include <optional>
