@@ -23,7 +23,7 @@ namespace {
 
 struct Args {
   std::string in, mesh, what, out, view = "auto", size = "1000x800", label;
-  int supersample = 3;
+  int supersample = 2;
 };
 
 /// "WxH" with both in [16, 8192]; throws InvalidInput naming --size otherwise.

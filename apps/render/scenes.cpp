@@ -19,6 +19,8 @@ constexpr Rgb kArc = rgb8(25, 25, 30), kCurve = rgb8(70, 70, 75);
 constexpr Rgb kNodeColor[3] = {rgb8(0, 200, 255), rgb8(40, 200, 60), rgb8(255, 220, 0)};
 constexpr Rgb kQuadFace = rgb8(200, 203, 210), kQuadEdge = rgb8(15, 15, 15),
               kQuadCurve = rgb8(225, 25, 25);
+/// Surfaces are shaded smoothly except across edges sharper than this (degrees).
+constexpr double kCreaseDeg = 30;
 constexpr Rgb kDeficit = rgb8(30, 110, 255), kExcess = rgb8(255, 140, 0);
 
 /// A number for a label: 4 significant digits.
@@ -57,14 +59,20 @@ double line_width(const Context& c) {
   return 0.6 + 0.5 * render::font_scale(c.width, c.height);
 }
 
-/// The surface with one colour per vertex.
+/// The surface with one colour per vertex, smoothly shaded except across creases.
 render::Scene surface(const Surface& s, const std::vector<Rgb>& colors) {
   render::Scene scene;
   for (Eigen::Index v = 0; v < s.V.rows(); ++v) scene.vertices.push_back(s.V.row(v).transpose());
   scene.vertex_colors = colors;
   for (Eigen::Index t = 0; t < s.F.rows(); ++t)
     scene.triangles.push_back({s.F(t, 0), s.F(t, 1), s.F(t, 2)});
+  scene.corner_normals = render::crease_normals(scene.vertices, scene.triangles, kCreaseDeg);
   return scene;
+}
+
+/// The crease-aware corner normals of the prep mesh.
+std::vector<std::array<Vector3d, 3>> corner_normals(const Surface& s) {
+  return surface(s, std::vector<Rgb>(s.V.rows())).corner_normals;
 }
 
 void add_curves(render::Scene& scene, const Surface& s, const Rgb& color, double width) {
@@ -165,16 +173,22 @@ Picture msc_picture(const Surface& s, const Complex& k, const Context& c) {
                        ")");
   const std::vector<int> color = cell_colors(s.F, k.sector_cell, k.n_cells);
   Picture p{{}, header(c, "Morse-Smale complex cells"), {}};
+  // Smooth shading of the sectors from the prep mesh's crease-aware corner normals.
+  const auto corner = corner_normals(s);
   for (Eigen::Index t = 0; t < s.F.rows(); ++t) {
-    const Vector3d a = s.V.row(s.F(t, 0)).transpose();
-    const Vector3d n = (Vector3d(s.V.row(s.F(t, 1)).transpose()) - a)
-                           .cross(Vector3d(s.V.row(s.F(t, 2)).transpose()) - a);
+    const auto& n = corner[t];
+    const Vector3d bary = (n[0].normalized() + n[1].normalized() + n[2].normalized()) / 3;
     for (int q = 0; q < 6; ++q) {
       const int cell = k.sector_cell[6 * t + q];
       const Rgb col =
           cell >= 0 && cell < k.n_cells ? render::pastel(color[cell]) : rgb8(120, 120, 120);
       const auto tri = sector(s, t, q / 2, q % 2);
-      p.scene.add_flat_triangle(tri[0], tri[1], tri[2], col, n);
+      const int e = q / 2, j = q % 2;
+      const Vector3d mid = (n[e].normalized() + n[(e + 1) % 3].normalized()) / 2;
+      const Vector3d end = n[(e + j) % 3].normalized();
+      p.scene.add_flat_triangle(tri[0], tri[1], tri[2], col);
+      p.scene.corner_normals.push_back(j == 0 ? std::array<Vector3d, 3>{end, mid, bary}
+                                              : std::array<Vector3d, 3>{mid, end, bary});
     }
   }
   add_complex(p.scene, s, k, c);

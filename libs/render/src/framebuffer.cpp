@@ -9,15 +9,6 @@ Framebuffer::Framebuffer(int width, int height, const Rgb& background)
       depth_(color_.size(), kFarDepth),
       slope_(color_.size(), 0.f) {}
 
-bool Framebuffer::test_and_set(int x, int y, float z, float slope, const Rgb& c) {
-  const std::size_t i = index(x, y);
-  if (!(z < depth_[i])) return false;
-  depth_[i] = z;
-  slope_[i] = slope;
-  color_[i] = c;
-  return true;
-}
-
 void Framebuffer::paint(int x, int y, const Rgb& c) {
   if (contains(x, y)) color_[index(x, y)] = c;
 }

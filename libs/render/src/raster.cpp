@@ -55,19 +55,22 @@ void draw_triangle(Framebuffer& fb, const ScreenPoint (&p)[3], const Rgb (&c)[3]
   const float slope = static_cast<float>(std::abs(dzdx) + std::abs(dzdy));
   const bool own0 = owns_boundary(b, d), own1 = owns_boundary(d, a), own2 = owns_boundary(a, b);
   const Rgb &ca = c[0], &cb = c[i1], &cd = c[i2];
-  for (int y = y0; y <= y1; ++y)
+  for (int y = y0; y <= y1; ++y) {
+    const double py = y + 0.5;
     for (int x = x0; x <= x1; ++x) {
-      const double px = x + 0.5, py = y + 0.5;
+      const double px = x + 0.5;
       const double w0 = edge(b, d, px, py), w1 = edge(d, a, px, py), w2 = edge(a, b, px, py);
       if (w0 < 0 || w1 < 0 || w2 < 0) continue;
       if ((w0 == 0 && !own0) || (w1 == 0 && !own1) || (w2 == 0 && !own2)) continue;
       const double l0 = w0 / area, l1 = w1 / area, l2 = w2 / area;
       const float z = static_cast<float>(l0 * a.z() + l1 * b.z() + l2 * d.z());
+      if (!(z < fb.depth(x, y))) continue;  // hidden: skip the colour
       const Rgb col{static_cast<float>(l0 * ca.r + l1 * cb.r + l2 * cd.r),
                     static_cast<float>(l0 * ca.g + l1 * cb.g + l2 * cd.g),
                     static_cast<float>(l0 * ca.b + l1 * cb.b + l2 * cd.b)};
       fb.test_and_set(x, y, z, slope, col);
     }
+  }
 }
 
 bool overlay_visible(const Framebuffer& fb, int x, int y, double z, double bias) {

@@ -34,11 +34,13 @@ void draw_triangles(Framebuffer& fb, const Scene& scene, const Camera& cam) {
     const Eigen::Vector3d n = given ? scene.triangle_normals[t]
                                     : (scene.vertices[tri[1]] - scene.vertices[tri[0]])
                                           .cross(scene.vertices[tri[2]] - scene.vertices[tri[0]]);
-    const float shade = lambert(n, cam);
+    const bool smooth = t < scene.corner_normals.size();
+    float shade[3];
+    for (int k = 0; k < 3; ++k) shade[k] = lambert(smooth ? scene.corner_normals[t][k] : n, cam);
     const ScreenPoint p[3] = {screen[tri[0]], screen[tri[1]], screen[tri[2]]};
-    const Rgb c[3] = {scaled(scene.vertex_colors[tri[0]], shade),
-                      scaled(scene.vertex_colors[tri[1]], shade),
-                      scaled(scene.vertex_colors[tri[2]], shade)};
+    const Rgb c[3] = {scaled(scene.vertex_colors[tri[0]], shade[0]),
+                      scaled(scene.vertex_colors[tri[1]], shade[1]),
+                      scaled(scene.vertex_colors[tri[2]], shade[2])};
     draw_triangle(fb, p, c);
   }
 }
@@ -77,12 +79,36 @@ std::vector<Eigen::Vector3d> Scene::all_points() const {
   return points;
 }
 
+std::vector<std::array<Eigen::Vector3d, 3>> crease_normals(
+    const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<int, 3>>& triangles,
+    double crease_deg) {
+  std::vector<Eigen::Vector3d> face(triangles.size());
+  std::vector<std::vector<int>> at_vertex(vertices.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const auto& f = triangles[t];
+    face[t] = (vertices[f[1]] - vertices[f[0]]).cross(vertices[f[2]] - vertices[f[0]]);
+    for (int v : f) at_vertex[v].push_back(static_cast<int>(t));
+  }
+  const double cos_crease = std::cos(crease_deg * 3.14159265358979323846 / 180);
+  std::vector<std::array<Eigen::Vector3d, 3>> out(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const Eigen::Vector3d own = face[t].normalized();
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      for (int u : at_vertex[triangles[t][k]])
+        if (face[u].normalized().dot(own) >= cos_crease) sum += face[u];
+      out[t][k] = sum.squaredNorm() > 0 ? sum : face[t];
+    }
+  }
+  return out;
+}
+
 float lambert(const Eigen::Vector3d& n, const Camera& camera) {
   const Eigen::Vector3d light =
       (0.9 * camera.towards_camera() + 0.4 * camera.up() - 0.1 * camera.right()).normalized();
   const double len = n.norm();
   const double cosine = len > 0 ? std::abs(n.dot(light)) / len : 1.0;
-  return static_cast<float>(std::min(1.0, 0.5 + 0.6 * cosine));
+  return static_cast<float>(std::min(1.0, 0.6 + 0.45 * cosine));
 }
 
 View chosen_view(const Scene& scene, const RenderOptions& options) {

@@ -33,7 +33,14 @@ class Framebuffer {
 
   /// Writes colour, depth and slope at (x, y) if `z` is nearer than the stored depth; returns
   /// whether it did. (x, y) must be inside.
-  bool test_and_set(int x, int y, float z, float slope, const Rgb& c);
+  bool test_and_set(int x, int y, float z, float slope, const Rgb& c) {
+    const std::size_t i = index(x, y);
+    if (!(z < depth_[i])) return false;
+    depth_[i] = z;
+    slope_[i] = slope;
+    color_[i] = c;
+    return true;
+  }
   /// Writes the colour only (overlays that passed their own visibility test); ignored outside.
   void paint(int x, int y, const Rgb& c);
 

@@ -5,9 +5,9 @@
 //
 // Light: one directional light fixed to the camera, from the viewer's upper left (direction
 // towards the light = 0.9 back + 0.4 up - 0.1 right in camera axes, normalised), intensity
-// min(1, 0.5 + 0.6 |n . l|): a face turned to the viewer keeps its colour, faces at different
-// angles get different shades (a cube's three visible faces in the three-quarter view: 0.98,
-// 0.82, 0.65), never so dark that a colour map becomes unreadable; back faces are lit like front
+// min(1, 0.6 + 0.45 |n . l|): a face turned to the viewer keeps its colour, faces at different
+// angles get different shades (a cube's three visible faces in the three-quarter view: 0.96,
+// 0.84, 0.71), never so dark that a colour map becomes unreadable; back faces are lit like front
 // faces.
 
 #include <array>
@@ -43,8 +43,10 @@ struct Scene {
   std::vector<Rgb> vertex_colors;                 ///< one per vertex
   std::vector<std::array<int, 3>> triangles;      ///< indices into vertices
   std::vector<Eigen::Vector3d> triangle_normals;  ///< optional; missing or zero: from the triangle
-  std::vector<Polyline> lines;                    ///< drawn in order, after the triangles
-  std::vector<Marker> markers;                    ///< drawn in order, after the lines
+  /// Optional shading normals per triangle corner (3 per triangle, smooth shading); missing: flat.
+  std::vector<std::array<Eigen::Vector3d, 3>> corner_normals;
+  std::vector<Polyline> lines;  ///< drawn in order, after the triangles
+  std::vector<Marker> markers;  ///< drawn in order, after the lines
 
   /// Adds a triangle with one colour (three new vertices), optionally with a shading normal.
   void add_flat_triangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
@@ -58,12 +60,19 @@ struct Scene {
 struct RenderOptions {
   int width = 1000, height = 800;  ///< final picture, pixels
   std::optional<View> view;        ///< nullopt: auto_view of the scene's bounding box
-  int supersample = 3;             ///< framebuffer pixels per picture pixel, per axis
+  int supersample = 2;             ///< framebuffer pixels per picture pixel, per axis
   Rgb background = rgb8(255, 255, 255);
   std::optional<PixelRect> frame;  ///< where the scene is fitted (default: everything)
   double margin = 0.04;            ///< free border, fraction of the frame's smaller side
   double depth_bias = 0.004;       ///< overlay depth tolerance, fraction of the diagonal
 };
+
+/// Corner normals for smooth shading that keeps creases: each corner averages the (area-weighted)
+/// normals of the triangles at its vertex whose normal is within `crease_deg` of its own
+/// triangle's.
+std::vector<std::array<Eigen::Vector3d, 3>> crease_normals(
+    const std::vector<Eigen::Vector3d>& vertices, const std::vector<std::array<int, 3>>& triangles,
+    double crease_deg);
 
 /// The shading factor of a face with normal `n` (any length, either side) seen by `camera`.
 float lambert(const Eigen::Vector3d& n, const Camera& camera);
