@@ -1,6 +1,7 @@
 #include "display_mesh.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <set>
@@ -10,6 +11,9 @@
 
 namespace specquad::render_app {
 namespace {
+
+/// An OBJ's feature edges: faces meeting at more than this angle (degrees), as prep-features.
+constexpr double kObjFeatureAngleDeg = 30;
 
 /// Number of faces on each undirected edge.
 std::map<std::array<int, 2>, int> edge_face_counts(const DisplayMesh& m) {
@@ -26,6 +30,33 @@ std::vector<std::array<int, 2>> boundary_edges(const DisplayMesh& m) {
   std::vector<std::array<int, 2>> out;
   for (const auto& [e, n] : edge_face_counts(m))
     if (n == 1) out.push_back(e);
+  return out;
+}
+
+/// Newell's normal of a polygon (length twice its area for a planar one).
+Eigen::Vector3d polygon_normal(const DisplayMesh& m, const std::vector<int>& f) {
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < f.size(); ++i)
+    n += Eigen::Vector3d(m.V.row(f[i]).transpose())
+             .cross(Eigen::Vector3d(m.V.row(f[(i + 1) % f.size()]).transpose()));
+  return n;
+}
+
+/// Edges between two faces whose normals differ by more than `angle_deg`.
+std::vector<std::array<int, 2>> sharp_edges(const DisplayMesh& m, double angle_deg) {
+  std::map<std::array<int, 2>, std::vector<int>> faces_at;
+  for (std::size_t t = 0; t < m.faces.size(); ++t)
+    for (std::size_t k = 0; k < m.faces[t].size(); ++k) {
+      const int a = m.faces[t][k], b = m.faces[t][(k + 1) % m.faces[t].size()];
+      faces_at[{std::min(a, b), std::max(a, b)}].push_back(static_cast<int>(t));
+    }
+  const double cos_max = std::cos(angle_deg * 3.14159265358979323846 / 180);
+  std::vector<std::array<int, 2>> out;
+  for (const auto& [e, f] : faces_at)
+    if (f.size() == 2 && polygon_normal(m, m.faces[f[0]])
+                                 .normalized()
+                                 .dot(polygon_normal(m, m.faces[f[1]]).normalized()) < cos_max)
+      out.push_back(e);
   return out;
 }
 
@@ -87,12 +118,16 @@ DisplayMesh read_obj(const std::filesystem::path& file) {
   d.V.resize(static_cast<Eigen::Index>(V.size()), 3);
   for (std::size_t i = 0; i < V.size(); ++i) d.V.row(static_cast<Eigen::Index>(i)) = V[i];
   d.curve_edges = boundary_edges(d);
-  std::vector<int> valence(V.size(), 0);
+  const auto sharp = sharp_edges(d, kObjFeatureAngleDeg);
+  d.curve_edges.insert(d.curve_edges.end(), sharp.begin(), sharp.end());
+  std::vector<int> valence(V.size(), 0), curve_degree(V.size(), 0);
   for (const auto& e : unique_edges(d)) ++valence[e[0]], ++valence[e[1]];
+  for (const auto& e : d.curve_edges) ++curve_degree[e[0]], ++curve_degree[e[1]];
   std::set<int> boundary;
-  for (const auto& e : d.curve_edges) boundary.insert(e.begin(), e.end());
-  for (int v : boundary)
-    if (valence[v] == 2) d.corners.push_back(v);
+  for (const auto& e : boundary_edges(d)) boundary.insert(e.begin(), e.end());
+  for (std::size_t v = 0; v < V.size(); ++v)
+    if ((boundary.count(static_cast<int>(v)) && valence[v] == 2) || curve_degree[v] >= 3)
+      d.corners.push_back(static_cast<int>(v));
   return d;
 }
 

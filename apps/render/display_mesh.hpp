@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "specquad/quadmesh/quad_mesh.hpp"
 
@@ -32,7 +33,9 @@ struct Irregular {
 /// The QuadMesh's faces, curve edges and corners.
 DisplayMesh from_quad_mesh(const quadmesh::QuadMesh& mesh);
 /// Reads the v and f lines of an OBJ file (other lines ignored; v/vt/vn and negative indices
-/// accepted). Curve edges: the boundary edges; corners: boundary vertices of valence 2.
+/// accepted). Curve edges: the boundary edges and the sharp edges (faces meeting at more than 30
+/// degrees, prep-features' default); corners: boundary vertices of valence 2 and vertices where
+/// three or more curve edges meet.
 /// Throws InvalidInput naming the file and line on malformed input.
 DisplayMesh read_obj(const std::filesystem::path& file);
 /// Every undirected edge once (a < b), in first-seen order.

@@ -109,7 +109,8 @@ void run(const Args& a) {
 int main(int argc, char** argv) {
   CLI::App app{
       "render: a PNG picture of a state or a quad mesh. --what qe: f as a diverging colour map "
-      "(blue negative, white 0, red positive, scaled to max |f|), with the Morse-Smale arcs and "
+      "(blue negative, white 0, red positive, saturating at the 99th percentile of |f|), with the "
+      "Morse-Smale arcs and "
       "nodes (minima cyan, saddles green, maxima yellow) when the input is an msc state; density: "
       "the prep state's r as a sequential colour map with a colour bar; msc: the complex's cells "
       "in pastel colours with arcs and nodes; quad: grey faces, black edges, boundary/feature "
@@ -122,9 +123,10 @@ int main(int argc, char** argv) {
                  "Input state: solve-qe, enhance-vibration or extract-msc for qe; any state with a "
                  "prep-features state upstream (or one) for density; extract-msc for msc; a state "
                  "with the quad mesh arrays (subdivide) for quad");
-  app.add_option("--mesh", a.mesh,
-                 "Instead of --in, with --what quad: a polygon OBJ file (e.g. an msc state's "
-                 "layout.obj); its boundary edges are drawn as curves");
+  app.add_option(
+      "--mesh", a.mesh,
+      "Instead of --in, with --what quad: a polygon OBJ file (e.g. an msc state's "
+      "layout.obj); its boundary edges and sharp edges (over 30 degrees) are drawn as curves");
   app.add_option("--what", a.what, "What to draw: qe, density, msc or quad")
       ->required()
       ->check(CLI::IsMember({"qe", "density", "msc", "quad"}));

@@ -116,6 +116,17 @@ std::string complex_counts(const Complex& k) {
          count(static_cast<Eigen::Index>(k.arcs.size()), "arcs, ") + count(k.n_cells, "cells");
 }
 
+/// The colour range of f: the 99th percentile of |f| (a few extreme vertices, e.g. in a
+/// boundary layer, would otherwise wash out the whole picture); colours saturate beyond it.
+double color_range(const Eigen::VectorXd& f) {
+  std::vector<double> a(f.data(), f.data() + f.size());
+  for (double& v : a) v = std::abs(v);
+  if (a.empty()) return 1;
+  const std::size_t k = std::min(a.size() - 1, a.size() * 99 / 100);
+  std::nth_element(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(k), a.end());
+  return a[k] > 0 ? a[k] : 1;
+}
+
 /// Small triangle 6t + 2k + j of face t: corner F(t, k + j), midpoint of edge k, barycentre.
 std::array<Vector3d, 3> sector(const Surface& s, Eigen::Index t, int k, int j) {
   const Vector3d a = s.V.row(s.F(t, k)).transpose(), b = s.V.row(s.F(t, (k + 1) % 3)).transpose();
@@ -129,7 +140,7 @@ std::array<Vector3d, 3> sector(const Surface& s, Eigen::Index t, int k, int j) {
 
 Picture qe_picture(const Surface& s, const Eigen::VectorXd& f, const Complex* complex,
                    const Context& c) {
-  const double fmax = std::max(f.size() ? f.cwiseAbs().maxCoeff() : 0.0, 1e-300);
+  const double fmax = color_range(f);
   std::vector<Rgb> colors;
   for (Eigen::Index v = 0; v < f.size(); ++v) colors.push_back(render::diverging_map(f[v] / fmax));
   Picture p{
@@ -143,7 +154,7 @@ Picture qe_picture(const Surface& s, const Eigen::VectorXd& f, const Complex* co
   }
   finish_labels(p.labels, c);
   p.bar = render::ColorBar{[](double t) { return render::diverging_map(2 * t - 1); }, "f",
-                           num(-fmax), "0", num(fmax)};
+                           "<= " + num(-fmax), "0", ">= " + num(fmax)};
   return p;
 }
 

@@ -3,6 +3,7 @@
 // one), density (sequential map of r with a colour bar), msc (cells in pastel colours, arcs,
 // nodes) and quad (grey faces, black edges, red curves, irregular vertices).
 //
+// f's colours span +-(99th percentile of |f|), saturating beyond (the colour bar says so).
 // Colours: arcs near-black; nodes minima cyan, saddles green, maxima yellow (each with a dark
 // outline, chosen to stand out on both ends of the diverging map); quad mesh irregular vertices
 // blue (valence 3, or boundary 2) and orange (valence 5+, or boundary 4+).
