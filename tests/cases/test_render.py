@@ -136,7 +136,7 @@ def write_quad_state(dir):
     outputs = []
     for name, a in arrays.items():
         np.save(dir / f"{name}.npy", a)
-        outputs.append({"name": name, "file": f"{name}.npy", "dtype": str(a.dtype),
+        outputs.append({"name": name, "file": f"{name}.npy", "format": "npy", "dtype": str(a.dtype),
                         "shape": list(a.shape),
                         "sha256": hashlib.sha256((dir / f"{name}.npy").read_bytes()).hexdigest()})
     manifest = {"schema_version": "1.0", "stage": "subdivide", "tool_version": "test",

@@ -170,7 +170,7 @@ TEST_CASE("views: presets, azimuth,elevation, rejects, automatic choice", "[rend
   CHECK(top.project({0, 0, 1}).z() < top.project({0, 0, 0}).z());
 }
 
-TEST_CASE("PNG round trip keeps every byte; same picture, same file", "[render]") {
+TEST_CASE("PNG round trip keeps every byte, the same picture gives the same file", "[render]") {
   testing::ScratchDir dir("render");
   const Image img = render_scene(two_squares(false), top_view(64, 48));
   write_png(dir.path() / "a.png", img);
