@@ -121,7 +121,7 @@ def write_quad_state(dir):
     V, Q = [], []
     for j in range(4):
         for i in range(4):
-            V.append((i, j, 1.5 - abs(i - 1.5)))
+            V.append((i, j, 0.6 * (1.5 - abs(i - 1.5))))
     for j in range(3):
         for i in range(3):
             a = 4 * j + i
