@@ -134,6 +134,10 @@ TEST_CASE("markers and labels put their pixels where they belong", "[render]") {
     for (int x = 0; x < 60; ++x) dark += luminance(img.at(x, y)) < 0.3f;
   CHECK(dark > 40);
   CHECK(text_width("abc", 2) == 34);
+  const auto wrapped = wrap_labels({"one two three"}, text_width("one two", 1), 1);
+  REQUIRE(wrapped.size() == 2);
+  CHECK(wrapped[0] == "one two");
+  CHECK(wrapped[1] == "  three");
   CHECK(glyph_pixel('|', 2, 3));
   CHECK(!glyph_pixel(' ', 2, 3));
 }
