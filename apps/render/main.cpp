@@ -26,14 +26,14 @@ struct Args {
   int supersample = 2;
 };
 
-/// "WxH" with both in [16, 8192]; throws InvalidInput naming --size otherwise.
+/// "WxH" with both in [16, 4096]; throws InvalidInput naming --size otherwise.
 std::pair<int, int> parse_size(const std::string& text) {
   std::smatch m;
   if (std::regex_match(text, m, std::regex(R"((\d{1,5})x(\d{1,5}))"))) {
     const int w = std::stoi(m[1]), h = std::stoi(m[2]);
-    if (w >= 16 && h >= 16 && w <= 8192 && h <= 8192) return {w, h};
+    if (w >= 16 && h >= 16 && w <= 4096 && h <= 4096) return {w, h};
   }
-  throw InvalidInput("--size: '" + text + "' is not WxH with W and H in [16, 8192] pixels");
+  throw InvalidInput("--size: '" + text + "' is not WxH with W and H in [16, 4096] pixels");
 }
 
 std::optional<render::View> parse_view_option(const std::string& text) {
@@ -137,12 +137,14 @@ int main(int argc, char** argv) {
          "bottom, front, back, left, right, iso (= three-quarter: azimuth 35, elevation 30) "
          "or AZIMUTH,ELEVATION in degrees (0,0 looks along +y; z is up)")
       ->capture_default_str();
-  app.add_option("--size", a.size, "Picture size WxH in pixels, each in [16, 8192]")
+  app.add_option("--size", a.size, "Picture size WxH in pixels, each in [16, 4096]")
       ->capture_default_str();
   app.add_option("--label", a.label,
                  "An extra line of text under the corner labels (default none)");
   app.add_option("--supersample", a.supersample,
-                 "Anti-aliasing: samples per pixel along each axis, in [1, 4]")
+                 "Anti-aliasing: samples per pixel along each axis, in [1, 4] (lowered "
+                 "automatically when the "
+                 "framebuffer would exceed 16 million samples)")
       ->capture_default_str()
       ->check(CLI::Range(1, 4));
   add_common_options(app);

@@ -9,6 +9,9 @@
 namespace specquad::render {
 namespace {
 
+/// Framebuffer pixels above which supersampling is reduced (about 320 MB).
+constexpr double kMaxSamples = 16e6;
+
 Eigen::Vector3d extent_of(const std::vector<Eigen::Vector3d>& points) {
   if (points.empty()) return Eigen::Vector3d::Zero();
   Eigen::Vector3d lo = points[0], hi = points[0];
@@ -116,7 +119,9 @@ View chosen_view(const Scene& scene, const RenderOptions& options) {
 }
 
 Image render_scene(const Scene& scene, const RenderOptions& o) {
-  const int ss = std::max(1, o.supersample);
+  // Memory guard: at most kMaxSamples framebuffer pixels (20 bytes each) unless ss is already 1.
+  int ss = std::max(1, o.supersample);
+  while (ss > 1 && double(o.width) * o.height * ss * ss > kMaxSamples) --ss;
   const std::vector<Eigen::Vector3d> points = scene.all_points();
   const Camera cam = make_camera(scene, o, points);
   Framebuffer fb(o.width * ss, o.height * ss, o.background);
