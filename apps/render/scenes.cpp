@@ -224,7 +224,7 @@ Picture quad_picture(const DisplayMesh& m, const Context& c) {
   for (const auto& e : edges) len.push_back((m.V.row(e[0]) - m.V.row(e[1])).norm());
   std::sort(len.begin(), len.end());
   const double edge_px = len.empty() ? 0 : len[len.size() / 2] * pixels_per_unit(m.V, c);
-  const double w = std::clamp(0.1 * edge_px, 0.5, line_width(c) * 0.75);
+  const double w = std::clamp(0.1 * edge_px, 0.5, line_width(c));
   std::set<std::array<int, 2>> curve;
   for (const auto& e : m.curve_edges) curve.insert({std::min(e[0], e[1]), std::max(e[0], e[1])});
   for (const auto& e : edges)

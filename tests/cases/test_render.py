@@ -111,7 +111,11 @@ def case_quad_obj_picture():
     red = count(rows, lambda p: p[0] > 180 and p[1] < 80 and p[2] < 80)
     expect(red > 200, f"boundary not drawn in red ({red} pixels)")
     expect(count(rows, lambda p: abs(p[0] - p[2]) < 20 and 150 < p[0] < 230) > 5000, "no grey faces")
-    expect(count(rows, dark, (40, 40, w - 40, h - 40)) > 300, "no black edges inside")
+    edges = count(rows, lambda p: sum(p) < 450, (40, 60, w - 40, h - 40))  # faces: 613
+    expect(edges > 300, f"no dark edges inside ({edges} pixels)")
+    # No cracks between the two triangles of a quad: no background pixel inside the mesh.
+    cracks = count(rows, lambda p: p == WHITE, (60, 90, w - 60, h - 60))
+    expect_equal(cracks, 0, "background pixels inside the mesh")
 
 
 def write_quad_state(dir):

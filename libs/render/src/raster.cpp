@@ -11,6 +11,13 @@ double edge(const ScreenPoint& a, const ScreenPoint& b, double px, double py) {
   return (b.x() - a.x()) * (py - a.y()) - (b.y() - a.y()) * (px - a.x());
 }
 
+/// edge() with the endpoints in a canonical order, so that the two triangles sharing an edge get
+/// exactly opposite values (no pixel on a shared edge is missed by both through rounding).
+double shared_edge(const ScreenPoint& a, const ScreenPoint& b, double px, double py) {
+  const bool ordered = a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  return ordered ? edge(a, b, px, py) : -edge(b, a, px, py);
+}
+
 /// Top-left rule for a triangle with positive area in these coordinates (y down, so positive
 /// area is clockwise on screen): an edge owns the pixels exactly on it if it is a top edge
 /// (horizontal, the other vertex below) or a left edge (going up).
@@ -59,7 +66,8 @@ void draw_triangle(Framebuffer& fb, const ScreenPoint (&p)[3], const Rgb (&c)[3]
     const double py = y + 0.5;
     for (int x = x0; x <= x1; ++x) {
       const double px = x + 0.5;
-      const double w0 = edge(b, d, px, py), w1 = edge(d, a, px, py), w2 = edge(a, b, px, py);
+      const double w0 = shared_edge(b, d, px, py), w1 = shared_edge(d, a, px, py),
+                   w2 = shared_edge(a, b, px, py);
       if (w0 < 0 || w1 < 0 || w2 < 0) continue;
       if ((w0 == 0 && !own0) || (w1 == 0 && !own1) || (w2 == 0 && !own2)) continue;
       const double l0 = w0 / area, l1 = w1 / area, l2 = w2 / area;
