@@ -2,6 +2,8 @@
 
 #include <png.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <memory>
 #include <vector>
@@ -24,9 +26,8 @@ std::vector<png_bytep> rows_of(std::vector<std::uint8_t>& bytes, int width, int 
   return rows;
 }
 
-}  // namespace
-
-void write_png(const std::filesystem::path& file, const Image& image) {
+/// Writes the PNG bytes of `image` to `file` (which is then complete or throws).
+void write_png_file(const std::filesystem::path& file, const Image& image) {
   File f = open(file, "wb");
   if (!f) throw IoError(file.string() + ": cannot open for writing");
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
@@ -50,6 +51,26 @@ void write_png(const std::filesystem::path& file, const Image& image) {
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   if (std::fflush(f.get()) != 0) throw IoError(file.string() + ": writing failed");
+}
+
+}  // namespace
+
+void write_png(const std::filesystem::path& file, const Image& image) {
+  std::filesystem::path temp = file;
+  temp += ".tmp-" + std::to_string(::getpid());
+  try {
+    write_png_file(temp, image);
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    throw;
+  }
+  std::error_code ec;
+  std::filesystem::rename(temp, file, ec);
+  if (ec) {
+    std::filesystem::remove(temp, ec);
+    throw IoError(file.string() + ": cannot rename the finished picture into place");
+  }
 }
 
 Image read_png(const std::filesystem::path& file) {

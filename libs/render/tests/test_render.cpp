@@ -72,6 +72,32 @@ TEST_CASE("background where nothing is, the face colour where a face is", "[rend
   CHECK(close(img.at(cx, cy), lit));
 }
 
+TEST_CASE("triangles sharing an edge leave no crack", "[render]") {
+  // A grid of quads, each split along a diagonal that runs through pixel centres at many picture
+  // sizes: rounding must not make both triangles reject a pixel on their shared edge.
+  int holes = 0;
+  for (int n = 60; n < 140; ++n)
+    for (int diagonal = 0; diagonal < 2; ++diagonal) {
+      Scene s;
+      for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 4; ++i) {
+          const Vector3d p[4] = {{i + 0.0, j + 0.0, 0},
+                                 {i + 1.0, j + 0.0, 0},
+                                 {i + 1.0, j + 1.0, 0},
+                                 {i + 0.0, j + 1.0, 0}};
+          const int k = diagonal;
+          s.add_flat_triangle(p[k], p[k + 1], p[k + 2], kRed);
+          s.add_flat_triangle(p[k], p[k + 2], p[(k + 3) % 4], kRed);
+        }
+      RenderOptions o = top_view(n, n);
+      o.supersample = 1, o.margin = 0;
+      const Image img = render_scene(s, o);
+      for (int y = 1; y + 1 < n; ++y)
+        for (int x = 1; x + 1 < n; ++x) holes += img.at(x, y) == rgb8(255, 255, 255);
+    }
+  CHECK(holes == 0);
+}
+
 TEST_CASE("the z-buffer hides the square behind, whatever the drawing order", "[render]") {
   for (bool blue_first : {false, true}) {
     const Scene s = two_squares(blue_first);
