@@ -50,8 +50,8 @@ void require_stage(const store::StateReader& s, std::initializer_list<const char
     if (s.stage() == st) return;
   std::string list;
   for (const char* st : stages) list += (list.empty() ? "" : ", ") + std::string(st);
-  throw InvalidInput(s.dir().string() + ": is a " + s.stage() + " state; --what " + what +
-                     " needs one of: " + list);
+  throw InvalidInput(s.dir().string() + ": the state is from " + s.stage() + "; --what " + what +
+                     " needs one from " + list);
 }
 
 Picture state_picture(const Args& a, Context& c) {
@@ -60,7 +60,9 @@ Picture state_picture(const Args& a, Context& c) {
   c.lambda = find_lambda(state);
   if (a.what == "quad") {
     if (!state.has_output("Q"))
-      throw InvalidInput(a.in + ": is a " + state.stage() + " state without a quad mesh (Q)");
+      throw InvalidInput(
+          a.in + ": the " + state.stage() +
+          " state has no quad mesh (Q); --what quad needs a subdivide state or --mesh");
     return quad_picture(from_quad_mesh(quadmesh::read_quad_arrays(state)), c);
   }
   const Surface s = read_surface(prep_of(state));
