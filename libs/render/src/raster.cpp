@@ -11,12 +11,22 @@ double edge(const ScreenPoint& a, const ScreenPoint& b, double px, double py) {
   return (b.x() - a.x()) * (py - a.y()) - (b.y() - a.y()) * (px - a.x());
 }
 
-/// edge() with the endpoints in a canonical order, so that the two triangles sharing an edge get
-/// exactly opposite values (no pixel on a shared edge is missed by both through rounding).
-double shared_edge(const ScreenPoint& a, const ScreenPoint& b, double px, double py) {
-  const bool ordered = a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  return ordered ? edge(a, b, px, py) : -edge(b, a, px, py);
-}
+/// edge(a, b, p) as the linear function A px + B py + C, with the coefficients computed from the
+/// endpoints in a canonical order and negated for the other direction: the two triangles sharing
+/// an edge evaluate exactly opposite values, so rounding cannot make both miss a pixel on it.
+struct EdgeFunction {
+  double A, B, C;
+  EdgeFunction(const ScreenPoint& a, const ScreenPoint& b) {
+    const bool ordered = a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+    const ScreenPoint& p = ordered ? a : b;
+    const ScreenPoint& q = ordered ? b : a;
+    const double sign = ordered ? 1 : -1;
+    A = -sign * (q.y() - p.y());
+    B = sign * (q.x() - p.x());
+    C = sign * ((q.y() - p.y()) * p.x() - (q.x() - p.x()) * p.y());
+  }
+  double operator()(double px, double py) const { return A * px + B * py + C; }
+};
 
 /// Top-left rule for a triangle with positive area in these coordinates (y down, so positive
 /// area is clockwise on screen): an edge owns the pixels exactly on it if it is a top edge
@@ -61,13 +71,13 @@ void draw_triangle(Framebuffer& fb, const ScreenPoint (&p)[3], const Rgb (&c)[3]
       ((d.z() - a.z()) * (b.x() - a.x()) - (b.z() - a.z()) * (d.x() - a.x())) / area;
   const float slope = static_cast<float>(std::abs(dzdx) + std::abs(dzdy));
   const bool own0 = owns_boundary(b, d), own1 = owns_boundary(d, a), own2 = owns_boundary(a, b);
+  const EdgeFunction e0(b, d), e1(d, a), e2(a, b);
   const Rgb &ca = c[0], &cb = c[i1], &cd = c[i2];
   for (int y = y0; y <= y1; ++y) {
     const double py = y + 0.5;
     for (int x = x0; x <= x1; ++x) {
       const double px = x + 0.5;
-      const double w0 = shared_edge(b, d, px, py), w1 = shared_edge(d, a, px, py),
-                   w2 = shared_edge(a, b, px, py);
+      const double w0 = e0(px, py), w1 = e1(px, py), w2 = e2(px, py);
       if (w0 < 0 || w1 < 0 || w2 < 0) continue;
       if ((w0 == 0 && !own0) || (w1 == 0 && !own1) || (w2 == 0 && !own2)) continue;
       const double l0 = w0 / area, l1 = w1 / area, l2 = w2 / area;
