@@ -88,7 +88,7 @@ $(MESH_FILES): $(STATE)/quad.%: $(STATE)/quad
 	cp $</quad.$* $@
 
 $(STATE)/report.json: $(STATE)/quad $(BIN)/mesh-report
-	$(BIN)/mesh-report --in $< --out $@ --quiet --table $(STATE)/report.txt
+	$(BIN)/mesh-report --in $< --out $@ > $(STATE)/report.txt
 
 $(STATE)/qe.png: $(STATE)/msc $(BIN)/render
 	$(BIN)/render --in $< --what qe --out $@ --quiet

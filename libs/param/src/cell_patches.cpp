@@ -1,5 +1,6 @@
 #include "specquad/param/cell_patches.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "specquad/core/errors.hpp"
@@ -72,21 +73,25 @@ void invalidate(CellPatch& p, const std::string& why) {
   p.neighbour = {};
 }
 
-/// The cell across each side; a side may run partly along the surface boundary (where arcs
-/// merged onto it) or along an invalid cell, but not along two different valid cells.
-void set_neighbours(const BarycentricSubdivision& bs, const CellPatches& out, int c, CellPatch& p) {
+/// The cells across each side (a side may run partly along the surface boundary, where arcs
+/// merged onto it, or along two cells where a merged tail could not be unzipped).
+void set_neighbours(const BarycentricSubdivision& bs, const CellPatches& out, CellPatch& p) {
   p.neighbour = {};
+  p.neighbours = {};
   for (std::size_t n = 0; n < p.loop.size(); ++n) {
     const int k = p.side_of(static_cast<int>(n));
     const int u = bs.twin_triangle(p.loop_triangle[n], p.loop_edge[n]);
     if (u < 0 || !out.cells[out.triangle_cell[u]].valid) continue;
     const SideNeighbour nb{out.triangle_cell[u],
                            out.half_edge_side(u, bs.twin_edge(p.loop_triangle[n], p.loop_edge[n]))};
-    if (p.neighbour[k].cell < 0)
-      p.neighbour[k] = nb;
-    else if (nb.cell != p.neighbour[k].cell || nb.side != p.neighbour[k].side)
-      not_a_quad(c, "has a side (" + std::to_string(k) + ") bordering more than one cell");
+    auto& list = p.neighbours[k];
+    if (std::none_of(list.begin(), list.end(), [&](const SideNeighbour& x) {
+          return x.cell == nb.cell && x.side == nb.side;
+        }))
+      list.push_back(nb);
   }
+  for (int k = 0; k < 4; ++k)
+    if (p.neighbours[k].size() == 1) p.neighbour[k] = p.neighbours[k][0];
 }
 
 }  // namespace
@@ -129,25 +134,12 @@ CellPatches cell_patches(const BarycentricSubdivision& bs, const QuadLayout& lay
       invalidate(p, e.what);
     }
   }
-  // Neighbours, until no more cells fall out (a cell bordering an invalid one stays valid, with
-  // no neighbour on that side).
-  for (bool changed = true; changed;) {
-    changed = false;
-    std::fill(out.half_edge_side.data(), out.half_edge_side.data() + out.half_edge_side.size(), -1);
-    for (auto& p : out.cells)
-      for (std::size_t n = 0; p.valid && n < p.loop.size(); ++n)
-        out.half_edge_side(p.loop_triangle[n], p.loop_edge[n]) = p.side_of(static_cast<int>(n));
-    for (int c = 0; c < n_cells; ++c) {
-      CellPatch& p = out.cells[c];
-      if (!p.valid) continue;
-      try {
-        set_neighbours(bs, out, c, p);
-      } catch (const CellProblem& e) {
-        invalidate(p, e.what);
-        changed = true;
-      }
-    }
-  }
+  // A cell bordering an invalid one stays valid, with no neighbour on that stretch.
+  for (auto& p : out.cells)
+    for (std::size_t n = 0; p.valid && n < p.loop.size(); ++n)
+      out.half_edge_side(p.loop_triangle[n], p.loop_edge[n]) = p.side_of(static_cast<int>(n));
+  for (auto& p : out.cells)
+    if (p.valid) set_neighbours(bs, out, p);
   return out;
 }
 

@@ -71,17 +71,33 @@ int kept_at(const PointTriangles& pt, const std::vector<int>& cell, int x, int d
   return kept;
 }
 
+/// The cells next to c at its merge point w across an arc that is not a boundary or feature
+/// curve: the cells along the tail on c's side (a strip from across a curve would put the
+/// curve inside c).
+std::vector<int> donors(const BarycentricSubdivision& bs, const PointTriangles& pt, int w, int c,
+                        const std::vector<char>& curve_edge, const std::vector<int>& cell) {
+  std::vector<int> out;
+  pt.for_each(w, [&](int s) {
+    if (cell[s] != c) return;
+    for (int i = 0; i < 3; ++i) {
+      if (bs.T(s, i) != w) continue;
+      for (const int e : {i, (i + 2) % 3}) {
+        const int u = bs.twin_triangle(s, e);
+        if (u < 0 || cell[u] == c) continue;
+        if (e == 0 && curve_edge[bs.mesh_edge(s)]) continue;
+        if (std::find(out.begin(), out.end(), cell[u]) == out.end()) out.push_back(cell[u]);
+      }
+    }
+  });
+  return out;
+}
+
 /// Gives cell c the small triangles along one side of the tail, taken from whichever cell on
 /// either side of it keeps most of its own triangles at the node.
 bool unzip(const BarycentricSubdivision& bs, const PointTriangles& pt, const std::vector<int>& tail,
-           int c, std::vector<int>& cell) {
+           int c, const std::vector<char>& curve_edge, std::vector<int>& cell) {
   if (tail.size() < 2) return false;
-  std::vector<int> candidates;
-  pt.for_each(tail.front(), [&](int s) {
-    if (cell[s] != c &&
-        std::find(candidates.begin(), candidates.end(), cell[s]) == candidates.end())
-      candidates.push_back(cell[s]);
-  });
+  const std::vector<int> candidates = donors(bs, pt, tail.front(), c, curve_edge, cell);
   int best_kept = 0;
   std::vector<int> best;
   for (int donor : candidates) {
@@ -115,7 +131,8 @@ std::vector<std::vector<int>> arc_paths(const mesh::EdgeTopology& topo, int n_ve
 }
 
 UnzipResult unzip_merged_arcs(const BarycentricSubdivision& bs, const Eigen::MatrixXi& cell_arcs,
-                              const std::vector<std::vector<int>>& paths, QuadLayout& layout) {
+                              const std::vector<std::vector<int>>& paths,
+                              const std::vector<char>& curve_edge, QuadLayout& layout) {
   const PointTriangles pt = point_triangles(bs);
   UnzipResult r;
   layout.corner_point.resize(layout.cell_nodes.rows(), 4);
@@ -132,7 +149,7 @@ UnzipResult unzip_merged_arcs(const BarycentricSubdivision& bs, const Eigen::Mat
       const std::vector<int>& q = paths[a_next];
       if (p.empty() || q.empty() || p.back() != x || q.back() != x) continue;
       const std::vector<int> tail = common_tail(p, q);
-      if (unzip(bs, pt, tail, static_cast<int>(c), layout.sector_cell)) {
+      if (unzip(bs, pt, tail, static_cast<int>(c), curve_edge, layout.sector_cell)) {
         ++r.n_unzipped;
       } else if (tail.size() >= 2) {
         layout.corner_point(c, k) = tail.front();

@@ -53,21 +53,20 @@ ParamLocator::Hit ParamLocator::locate(int cell, const Eigen::Vector2d& uv) cons
   Hit best = search(cell, uv);
   if (best.inside >= -1e-9) return best;
   // Beyond the cell's own triangles: look across each side, then across the next side.
-  for (int k = 0; k < 4; ++k) {
-    const SideNeighbour nb = patches_.cells[cell].neighbour[k];
-    if (nb.cell < 0) continue;
-    const Eigen::Vector2d q = side_transition(k, nb.side).apply(uv);
-    const Hit h = search(nb.cell, q);
-    if (h.inside > best.inside) best = h;
-    if (best.inside >= -1e-9) return best;
-    for (int k2 = 0; k2 < 4; ++k2) {
-      const SideNeighbour nb2 = patches_.cells[nb.cell].neighbour[k2];
-      if (nb2.cell < 0 || k2 == nb.side) continue;
-      const Hit h2 = search(nb2.cell, side_transition(k2, nb2.side).apply(q));
-      if (h2.inside > best.inside) best = h2;
+  for (int k = 0; k < 4; ++k)
+    for (const SideNeighbour& nb : patches_.cells[cell].neighbours[k]) {
+      const Eigen::Vector2d q = side_transition(k, nb.side).apply(uv);
+      const Hit h = search(nb.cell, q);
+      if (h.inside > best.inside) best = h;
       if (best.inside >= -1e-9) return best;
+      for (int k2 = 0; k2 < 4; ++k2)
+        for (const SideNeighbour& nb2 : patches_.cells[nb.cell].neighbours[k2]) {
+          if (k2 == nb.side) continue;
+          const Hit h2 = search(nb2.cell, side_transition(k2, nb2.side).apply(q));
+          if (h2.inside > best.inside) best = h2;
+          if (best.inside >= -1e-9) return best;
+        }
     }
-  }
   return best;
 }
 

@@ -144,7 +144,8 @@ LayoutContext read_layout_context(const store::StateReader& msc) {
                                       offsets.as<std::int64_t>() + offsets.size());
   const auto paths = arc_paths(ctx.topo, static_cast<int>(ctx.V.rows()), off,
                                std::vector<int>(ids.data(), ids.data() + ids.size()));
-  const UnzipResult unzip = unzip_merged_arcs(ctx.bs, ctx.cell_arcs, paths, ctx.layout);
+  const UnzipResult unzip =
+      unzip_merged_arcs(ctx.bs, ctx.cell_arcs, paths, ctx.curve_edge, ctx.layout);
   ctx.n_tails_unzipped = unzip.n_unzipped;
   ctx.moved_corner_points = unzip.moved_corner_points;
   ctx.arc_curve = arc_curves(ctx, paths);

@@ -48,7 +48,11 @@ struct CellPatch {
   std::array<int, 5> corner_index{};  ///< loop index of corner k; corner_index[4] = loop size
   std::vector<int> loop_triangle;     ///< small triangle owning the half-edge loop[i] -> loop[i+1]
   std::vector<int> loop_edge;         ///< that half-edge's index (0..2) in its triangle
+  /// The cell across each side when it is one cell all along (else -1): where two arcs merged
+  /// and could not be unzipped, a side borders the pinched cell on one stretch and the cell
+  /// beyond the merged tail on another; `neighbours` lists them all.
   std::array<SideNeighbour, 4> neighbour;
+  std::array<std::vector<SideNeighbour>, 4> neighbours;
   /// Side (0..3) holding the half-edge loop[i] -> loop[i+1].
   int side_of(int i) const;
 };
@@ -67,7 +71,7 @@ struct CellPatches {
 };
 
 /// Builds the patches. A cell that is not a disk bounded by one loop through its four nodes in
-/// order, or with a side along two different cells, is marked invalid (CellPatch::valid).
+/// order is marked invalid (CellPatch::valid).
 /// Throws InvalidInput if sector_cell does not fit the subdivision.
 CellPatches cell_patches(const BarycentricSubdivision& bs, const QuadLayout& layout);
 

@@ -29,8 +29,10 @@ struct UnzipResult {
 
 /// Relabels layout.sector_cell so that no cell is pinched at an extremum corner by a merged
 /// pair of arcs, or moves the corner (see UnzipResult). cell_arcs is #C x 4 (arc k joins
-/// corners k and k+1).
+/// corners k and k+1); curve_edge (#E of the mesh) marks boundary and feature edges, which a
+/// strip never crosses.
 UnzipResult unzip_merged_arcs(const BarycentricSubdivision& bs, const Eigen::MatrixXi& cell_arcs,
-                              const std::vector<std::vector<int>>& paths, QuadLayout& layout);
+                              const std::vector<std::vector<int>>& paths,
+                              const std::vector<char>& curve_edge, QuadLayout& layout);
 
 }  // namespace specquad::param
