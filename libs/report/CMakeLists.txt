@@ -2,8 +2,6 @@
 # shape, two-sided distance, feature alignment and size fidelity; used by mesh-report.
 add_library(specquad_report
   src/surface_reference.cpp
-  src/aabb_tree.cpp
-  src/closest_point.cpp
   src/polygon_mesh.cpp
   src/valence.cpp
   src/scaled_jacobian.cpp
@@ -18,6 +16,6 @@ add_library(specquad_report
   src/quality_report.cpp
   src/report_json.cpp)
 target_include_directories(specquad_report PUBLIC include)
-target_link_libraries(specquad_report PUBLIC specquad_quadmesh specquad_store specquad_core
+target_link_libraries(specquad_report PUBLIC specquad_spatial specquad_quadmesh specquad_store specquad_core
   Eigen3::Eigen nlohmann_json::nlohmann_json)
 specquad_add_lib_tests(report)

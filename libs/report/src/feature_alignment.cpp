@@ -3,10 +3,14 @@
 #include <cmath>
 #include <limits>
 
-#include "specquad/report/aabb_tree.hpp"
-#include "specquad/report/closest_point.hpp"
+#include "specquad/spatial/aabb_tree.hpp"
+#include "specquad/spatial/closest_point.hpp"
 
 namespace specquad::report {
+
+using spatial::AabbTree;
+using spatial::Box;
+using spatial::squared_distance_to_segment;
 namespace {
 
 struct Lengths {

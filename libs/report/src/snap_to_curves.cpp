@@ -4,10 +4,14 @@
 #include <cmath>
 #include <vector>
 
-#include "specquad/report/aabb_tree.hpp"
-#include "specquad/report/closest_point.hpp"
+#include "specquad/spatial/aabb_tree.hpp"
+#include "specquad/spatial/closest_point.hpp"
 
 namespace specquad::report {
+
+using spatial::AabbTree;
+using spatial::Box;
+using spatial::squared_distance_to_segment;
 
 Eigen::VectorXi snap_corners(const Eigen::MatrixXd& V, const Eigen::MatrixXd& input_V,
                              const Eigen::VectorXi& input_corners) {

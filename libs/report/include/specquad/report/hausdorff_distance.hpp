@@ -3,10 +3,13 @@
 
 #include <Eigen/Core>
 
-#include "specquad/report/closest_point.hpp"
 #include "specquad/report/polygon_mesh.hpp"
+#include "specquad/spatial/closest_point.hpp"
 
 namespace specquad::report {
+
+using spatial::SurfaceHit;
+using spatial::TriangleQuery;
 
 /// The quad mesh's surface as triangles: every face (quad or polygon) as the fan of triangles
 /// (p_i, p_{i+1}, c) around its centre c (the mean of its corners; for a quad the centre of its

@@ -3,10 +3,13 @@
 
 #include <Eigen/Core>
 
-#include "specquad/report/closest_point.hpp"
 #include "specquad/report/surface_reference.hpp"
+#include "specquad/spatial/closest_point.hpp"
 
 namespace specquad::report {
+
+using spatial::SurfaceHit;
+using spatial::TriangleQuery;
 
 /// Per quad e = log2(achieved / target) with achieved = sqrt(area) (area of the quad's centre
 /// fan) and target = 1/sqrt(r), r interpolated at the closest input point to the quad's centre.

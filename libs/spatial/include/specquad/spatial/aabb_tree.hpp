@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-namespace specquad::report {
+namespace specquad::spatial {
 
 /// An axis-aligned box.
 struct Box {
@@ -92,4 +92,4 @@ std::pair<int, double> AabbTree::nearest(const Eigen::Vector3d& q, SqDist&& sq_d
   return {best, best_d};
 }
 
-}  // namespace specquad::report
+}  // namespace specquad::spatial

@@ -1,8 +1,8 @@
-#include "specquad/report/closest_point.hpp"
+#include "specquad/spatial/closest_point.hpp"
 
 #include <algorithm>
 
-namespace specquad::report {
+namespace specquad::spatial {
 namespace {
 
 std::vector<Box> triangle_boxes(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
@@ -80,4 +80,4 @@ SurfaceHit TriangleQuery::closest(const Eigen::Vector3d& p, int hint) const {
   return hit;
 }
 
-}  // namespace specquad::report
+}  // namespace specquad::spatial

@@ -4,9 +4,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "specquad/report/aabb_tree.hpp"
+#include "specquad/spatial/aabb_tree.hpp"
 
-namespace specquad::report {
+namespace specquad::spatial {
 
 /// The point of triangle (a, b, c) closest to p, with its barycentric weights (wa, wb, wc).
 Eigen::Vector3d closest_point_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
@@ -41,4 +41,4 @@ class TriangleQuery {
   AabbTree tree_;
 };
 
-}  // namespace specquad::report
+}  // namespace specquad::spatial

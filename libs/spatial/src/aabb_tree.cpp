@@ -1,8 +1,8 @@
-#include "specquad/report/aabb_tree.hpp"
+#include "specquad/spatial/aabb_tree.hpp"
 
 #include <algorithm>
 
-namespace specquad::report {
+namespace specquad::spatial {
 namespace {
 constexpr int kLeafSize = 4;
 }
@@ -49,4 +49,4 @@ int AabbTree::build(const std::vector<Box>& boxes, const std::vector<Eigen::Vect
   return id;
 }
 
-}  // namespace specquad::report
+}  // namespace specquad::spatial
