@@ -1,12 +1,15 @@
 // subdivide: param state -> the final quad mesh (quad state + quad.obj/ply/vtu/msh/inp), in the
 // input's coordinates. See PIPELINE.md ("Stages") and docs/DESIGN.md ("subdivide").
 
+#include <algorithm>
+
 #include <CLI/CLI.hpp>
 
 #include "specquad/core/errors.hpp"
 #include "specquad/core/log.hpp"
 #include "specquad/core/stage_main.hpp"
 #include "specquad/quadmesh/quad_export.hpp"
+#include "specquad/subdivide/catmull_clark.hpp"
 #include "specquad/subdivide/resample_layout.hpp"
 
 using namespace specquad;
@@ -28,6 +31,23 @@ param::CellParameterisation read_parameterisation(const store::StateReader& s) {
   if (p.uv.rows() != cell.size() || p.uv.cols() != 6)
     throw InvalidInput(s.dir().string() + ": sector_uv must be (#sector_cell, 6)");
   return p;
+}
+
+/// The prep surface and its curves, for projecting new vertices back onto them.
+subdivide::ProjectionTarget projection_target(const param::LayoutContext& ctx,
+                                              const spatial::TriangleQuery& surface) {
+  subdivide::ProjectionTarget t;
+  t.surface = &surface;
+  std::vector<int> edges;
+  for (Eigen::Index e = 0; e < ctx.topo.E.rows(); ++e)
+    if (ctx.edge_curve[e] >= 0) edges.push_back(static_cast<int>(e));
+  t.curve_edges.resize(static_cast<Eigen::Index>(edges.size()), 2);
+  t.curve_edge_curve.resize(static_cast<Eigen::Index>(edges.size()));
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    t.curve_edges.row(i) = ctx.topo.E.row(edges[i]);
+    t.curve_edge_curve(i) = ctx.edge_curve[edges[i]];
+  }
+  return t;
 }
 
 void write_outputs(const quadmesh::QuadMesh& m, store::StateWriter& state) {
@@ -55,6 +75,17 @@ void run(const Options& o, const std::string& command) {
   const int n = o.resample > 0 ? o.resample : 1;
   subdivide::SurfacePoints points;
   quadmesh::QuadMesh m = subdivide::resample_layout(ctx, p, nodes, n, &points);
+  double projection_move = 0.0;
+  if (o.levels > 0 || points.n_interpolated > 0) {
+    timer.start("catmull-clark and projection");
+    const spatial::TriangleQuery surface(ctx.V, ctx.F);
+    const subdivide::ProjectionTarget target = projection_target(ctx, surface);
+    if (points.n_interpolated > 0) projection_move = subdivide::project_onto_input(target, m);
+    for (int level = 0; level < o.levels; ++level) {
+      m = subdivide::catmull_clark(m);
+      projection_move = std::max(projection_move, subdivide::project_onto_input(target, m));
+    }
+  }
   subdivide::to_input_coordinates(ctx.to_input, m);
 
   store::StateWriter state(o.out, "subdivide");
@@ -64,8 +95,10 @@ void run(const Options& o, const std::string& command) {
   state.parameters() = store::Json{{"resample", n}, {"levels", o.levels}};
   state.add_input_state("param", param_state);
   write_outputs(m, state);
-  state.write_array("vertex_face", store::matrix_to_npy<std::int32_t>(points.face));
-  state.write_array("vertex_bary", store::matrix_to_npy<double>(points.bary));
+  if (o.levels == 0) {
+    state.write_array("vertex_face", store::matrix_to_npy<std::int32_t>(points.face));
+    state.write_array("vertex_bary", store::matrix_to_npy<double>(points.bary));
+  }
   auto& mt = state.metrics();
   mt["n_vertices"] = m.V.rows();
   mt["n_quads"] = m.Q.rows();
@@ -74,6 +107,7 @@ void run(const Options& o, const std::string& command) {
   mt["n_samples_missed"] = points.n_missed;
   mt["worst_sample_miss"] = points.worst_miss;
   mt["n_samples_interpolated"] = points.n_interpolated;
+  mt["max_projection_move"] = projection_move;
   state.timer().stop();
   log_info("subdivide: " + std::to_string(m.Q.rows()) + " quads, " + std::to_string(m.V.rows()) +
            " vertices, " + std::to_string(m.curve_edges.rows()) + " curve edges");
@@ -95,6 +129,12 @@ int main(int argc, char** argv) {
                  "Sample each cell's parameterisation on an N x N grid (N^2 quads per cell; "
                  "default 1: one quad per cell)")
       ->check(CLI::Range(0, 64));
+  app.add_option("--levels", o.levels,
+                 "Catmull-Clark levels after resampling (4^K quads per quad), with crease rules on "
+                 "boundary and feature curves and every new vertex projected onto the input "
+                 "surface (curve vertices onto their curve)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 6));
   add_common_options(app);
   return stage_main(app, argc, argv, [&] { run(o, command_line(argc, argv)); });
 }

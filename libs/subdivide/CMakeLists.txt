@@ -1,8 +1,9 @@
 # subdivide: the final quad mesh from the relaxed parameterisation (resampling, Catmull-Clark
 # with creases and projection onto the input surface).
 add_library(specquad_subdivide
-  src/resample_layout.cpp)
+  src/resample_layout.cpp
+  src/catmull_clark.cpp)
 target_include_directories(specquad_subdivide PUBLIC include)
-target_link_libraries(specquad_subdivide PUBLIC specquad_param specquad_quadmesh specquad_core
+target_link_libraries(specquad_subdivide PUBLIC specquad_param specquad_spatial specquad_quadmesh specquad_core
   Eigen3::Eigen)
 specquad_add_lib_tests(subdivide)

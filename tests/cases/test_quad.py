@@ -71,6 +71,10 @@ def case_square_resample_2():
     check_square(("--resample", "2"), 256, "-r2")
 
 
+def case_square_catmull_clark_2_levels():
+    check_square(("--levels", "2"), 64 * 16, "-cc2")
+
+
 def case_star_pure_quad_no_inversion():
     out, r = quad_chain("star", *example_args("star"))
     print(f"star: {r['n_quads']} quads, {r['n_singularities']} singularities, min SJ "
@@ -84,8 +88,8 @@ def case_star_pure_quad_no_inversion():
     expect(p["n_cells_parameterised"] >= 0.95 * p["n_cells"], "star: cells parameterised")
 
 
-@expected_failure("min scaled Jacobian 0.13 on star: cells at the star's tips, where merged "
-                  "arcs leave cells out of the parameterisation, keep the layout's shape")
+@expected_failure("min scaled Jacobian 0.20 on star: the quads at the star's tips and concave "
+                  "corners keep the layout's shape there (merged arcs, corners held fixed)")
 def case_star_min_scaled_jacobian_target():
     _, r = quad_chain("star", *example_args("star"), tag="-sj")
     expect(r["min_scaled_jacobian"] >= 0.3, f"star min scaled Jacobian {r['min_scaled_jacobian']}")

@@ -1,0 +1,102 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "specquad/subdivide/catmull_clark.hpp"
+
+using namespace specquad;
+
+namespace {
+
+/// An n x n grid of unit squares in the plane z = 0 with its boundary as curve 0 and the four
+/// corners as corners.
+quadmesh::QuadMesh grid(int n) {
+  quadmesh::QuadMesh m;
+  m.V.resize((n + 1) * (n + 1), 3);
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) m.V.row(j * (n + 1) + i) << i, j, 0;
+  m.Q.resize(n * n, 4);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int v = j * (n + 1) + i;
+      m.Q.row(j * n + i) << v, v + 1, v + n + 2, v + n + 1;
+    }
+  std::vector<std::array<int, 2>> e;
+  for (int i = 0; i < n; ++i) {
+    e.push_back({i, i + 1});
+    e.push_back({n * (n + 1) + i, n * (n + 1) + i + 1});
+    e.push_back({i * (n + 1), (i + 1) * (n + 1)});
+    e.push_back({i * (n + 1) + n, (i + 1) * (n + 1) + n});
+  }
+  m.curve_edges.resize(static_cast<Eigen::Index>(e.size()), 2);
+  for (std::size_t k = 0; k < e.size(); ++k) m.curve_edges.row(k) << e[k][0], e[k][1];
+  m.curve_edge_curve = Eigen::VectorXi::Zero(static_cast<Eigen::Index>(e.size()));
+  m.curve_kind = {quadmesh::CurveKind::Boundary};
+  m.corners.resize(4);
+  m.corners << 0, n, n * (n + 1), (n + 1) * (n + 1) - 1;
+  m.vertex_curve = Eigen::VectorXi::Constant(m.V.rows(), -1);
+  for (const auto& x : e) m.vertex_curve(x[0]) = m.vertex_curve(x[1]) = 0;
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("Catmull-Clark of a flat grid with boundary creases is the twice finer grid",
+          "[subdivide]") {
+  const quadmesh::QuadMesh m = grid(3);
+  const quadmesh::QuadMesh s = subdivide::catmull_clark(m);
+  CHECK(s.Q.rows() == 36);
+  CHECK(s.V.rows() == 49);
+  CHECK(s.curve_edges.rows() == 24);
+  CHECK(s.corners == m.corners);
+  // On a regular planar grid every rule reproduces the bilinear (here: uniform) positions.
+  for (Eigen::Index v = 0; v < s.V.rows(); ++v) {
+    const double x2 = 2 * s.V(v, 0), y2 = 2 * s.V(v, 1);
+    CHECK(std::abs(x2 - std::round(x2)) < 1e-12);
+    CHECK(std::abs(y2 - std::round(y2)) < 1e-12);
+    CHECK(s.V(v, 2) == 0.0);
+  }
+  // New quads keep the orientation (+z normals).
+  for (Eigen::Index q = 0; q < s.Q.rows(); ++q) {
+    const Eigen::Vector3d a = s.V.row(s.Q(q, 0)), b = s.V.row(s.Q(q, 1)), c = s.V.row(s.Q(q, 2));
+    CHECK((b - a).cross(c - b).z() > 0);
+  }
+  // Curve vertices stay on the boundary; corners stay put.
+  for (Eigen::Index v = 0; v < s.V.rows(); ++v)
+    if (s.vertex_curve(v) >= 0)
+      CHECK(std::min({s.V(v, 0), s.V(v, 1), 3 - s.V(v, 0), 3 - s.V(v, 1)}) < 1e-12);
+  CHECK(s.V.row(m.corners(2)) == m.V.row(m.corners(2)));
+}
+
+TEST_CASE("a crease vertex follows the crease rule and smooth vertices the smooth rule",
+          "[subdivide]") {
+  quadmesh::QuadMesh m = grid(2);
+  m.V(4, 2) = 1.0;  // lift the centre vertex (valence 4, smooth)
+  m.V(1, 1) = 0.5;  // move a boundary vertex off its neighbours' line (crease)
+  const quadmesh::QuadMesh s = subdivide::catmull_clark(m);
+  // Crease: (e1 + 6 P + e2) / 8 with e1 = (0,0,0), e2 = (2,0,0), P = (1,0.5,0).
+  CHECK((s.V.row(1) - Eigen::RowVector3d(1.0, 6 * 0.5 / 8, 0)).norm() < 1e-12);
+  // Smooth, n = 4: (Q + 2R + P) / 4 at the lifted centre.
+  const double Q = (1.0 / 4) * 4 * (1.0 / 4), R = 0.5, P = 1.0;  // z components
+  CHECK(s.V(4, 2) == Approx((Q + 2 * R + P) / 4));
+}
+
+TEST_CASE("projection puts vertices on the surface and curve vertices on their curve",
+          "[subdivide]") {
+  Eigen::MatrixXd V(4, 3);
+  V << 0, 0, 0, 4, 0, 0, 4, 4, 0, 0, 4, 0;
+  Eigen::MatrixXi F(2, 3);
+  F << 0, 1, 2, 0, 2, 3;
+  const spatial::TriangleQuery surface(V, F);
+  subdivide::ProjectionTarget t{&surface, Eigen::MatrixXi(1, 2), Eigen::VectorXi(1)};
+  t.curve_edges << 0, 1;
+  t.curve_edge_curve << 0;
+  quadmesh::QuadMesh m = grid(1);
+  m.V << 1, 1, 0.5, 2, 1, 0.25, 2, 2, -1, 1, 2, 0;
+  m.corners.resize(0);
+  m.vertex_curve << 0, -1, -1, -1;
+  const double moved = subdivide::project_onto_input(t, m);
+  CHECK(moved == Approx(std::sqrt(1.25)));  // vertex 0: (1,1,0.5) -> (1,0,0)
+  CHECK((m.V.row(0) - Eigen::RowVector3d(1, 0, 0)).norm() < 1e-12);  // onto curve y = 0
+  CHECK((m.V.row(1) - Eigen::RowVector3d(2, 1, 0)).norm() < 1e-12);
+  CHECK((m.V.row(2) - Eigen::RowVector3d(2, 2, 0)).norm() < 1e-12);
+}
