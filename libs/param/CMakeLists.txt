@@ -14,4 +14,6 @@ add_library(specquad_param
 target_include_directories(specquad_param PUBLIC include)
 target_link_libraries(specquad_param PUBLIC specquad_mesh specquad_store specquad_core Eigen3::Eigen
   PRIVATE SuiteSparse::cholmod)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+target_link_libraries(specquad_param PRIVATE OpenMP::OpenMP_CXX)
 specquad_add_lib_tests(param)

@@ -1,7 +1,7 @@
 #include "specquad/param/cell_parameterisation.hpp"
 
+#include <algorithm>
 #include <string>
-#include <unordered_map>
 
 #include <Eigen/SparseCholesky>
 
@@ -31,37 +31,50 @@ std::vector<Eigen::Vector2d> boundary_positions(const BarycentricSubdivision& bs
   return uv;
 }
 
-void parameterise_cell(const BarycentricSubdivision& bs, const CellPatch& p,
-                       const Eigen::MatrixXd& w, int c, CornerUV& uv) {
-  std::unordered_map<int, int> local;  // subdivision point -> unknown index (interior only)
-  std::unordered_map<int, Eigen::Vector2d> fixed;
-  const std::vector<Eigen::Vector2d> boundary = boundary_positions(bs, p);
-  for (std::size_t n = 0; n < p.loop.size(); ++n) fixed[p.loop[n]] = boundary[n];
+/// The cell's points, sorted, with the boundary ones' fixed positions; returns false if the
+/// harmonic solve fails.
+bool parameterise_cell(const BarycentricSubdivision& bs, const CellPatch& p,
+                       const Eigen::MatrixXd& w, CornerUV& uv) {
+  std::vector<int> points;
   for (int s : p.triangles)
-    for (int i = 0; i < 3; ++i)
-      if (!fixed.count(bs.T(s, i)) && !local.count(bs.T(s, i)))
-        local.emplace(bs.T(s, i), static_cast<int>(local.size()));
-  const int n = static_cast<int>(local.size());
+    for (int i = 0; i < 3; ++i) points.push_back(bs.T(s, i));
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  auto index = [&](int x) {
+    return static_cast<int>(std::lower_bound(points.begin(), points.end(), x) - points.begin());
+  };
+  // unknown[i]: interior unknown index of points[i], or -1 on the boundary (value in fixed[i]).
+  std::vector<int> unknown(points.size(), 0);
+  std::vector<Eigen::Vector2d> fixed(points.size(), Eigen::Vector2d::Zero());
+  const std::vector<Eigen::Vector2d> boundary = boundary_positions(bs, p);
+  for (std::size_t n = 0; n < p.loop.size(); ++n) {
+    const int i = index(p.loop[n]);
+    unknown[i] = -1;
+    fixed[i] = boundary[n];
+  }
+  int n = 0;
+  for (int& u : unknown)
+    if (u == 0) u = n++;
   std::vector<Eigen::Triplet<double>> triplets;
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2);
   for (int s : p.triangles)
     for (int i = 0; i < 3; ++i) {
-      const int a = bs.T(s, i), b = bs.T(s, (i + 1) % 3);
+      const int a = index(bs.T(s, i)), b = index(bs.T(s, (i + 1) % 3));
       const double wi = w(s, i);
-      const auto ia = local.find(a), ib = local.find(b);
-      if (ia != local.end()) {
-        triplets.emplace_back(ia->second, ia->second, wi);
-        if (ib != local.end())
-          triplets.emplace_back(ia->second, ib->second, -wi);
+      const int ua = unknown[a], ub = unknown[b];
+      if (ua >= 0) {
+        triplets.emplace_back(ua, ua, wi);
+        if (ub >= 0)
+          triplets.emplace_back(ua, ub, -wi);
         else
-          rhs.row(ia->second) += wi * fixed.at(b).transpose();
+          rhs.row(ua) += wi * fixed[b].transpose();
       }
-      if (ib != local.end()) {
-        triplets.emplace_back(ib->second, ib->second, wi);
-        if (ia != local.end())
-          triplets.emplace_back(ib->second, ia->second, -wi);
+      if (ub >= 0) {
+        triplets.emplace_back(ub, ub, wi);
+        if (ua >= 0)
+          triplets.emplace_back(ub, ua, -wi);
         else
-          rhs.row(ib->second) += wi * fixed.at(a).transpose();
+          rhs.row(ub) += wi * fixed[a].transpose();
       }
     }
   Eigen::MatrixXd x(n, 2);
@@ -69,18 +82,16 @@ void parameterise_cell(const BarycentricSubdivision& bs, const CellPatch& p,
     Eigen::SparseMatrix<double> L(n, n);
     L.setFromTriplets(triplets.begin(), triplets.end());
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(L);
-    if (solver.info() != Eigen::Success)
-      throw SolverError("param-relax: the harmonic map of cell " + std::to_string(c) +
-                        " could not be factored");
+    if (solver.info() != Eigen::Success) return false;
     x = solver.solve(rhs);
   }
   for (int s : p.triangles)
     for (int i = 0; i < 3; ++i) {
-      const auto it = local.find(bs.T(s, i));
-      const Eigen::Vector2d q =
-          it != local.end() ? Eigen::Vector2d(x.row(it->second)) : fixed.at(bs.T(s, i));
+      const int k = index(bs.T(s, i));
+      const Eigen::Vector2d q = unknown[k] >= 0 ? Eigen::Vector2d(x.row(unknown[k])) : fixed[k];
       uv.block<1, 2>(s, 2 * i) = q.transpose();
     }
+  return true;
 }
 
 }  // namespace
@@ -88,9 +99,17 @@ void parameterise_cell(const BarycentricSubdivision& bs, const CellPatch& p,
 CornerUV cell_parameterisation(const BarycentricSubdivision& bs, const CellPatches& patches,
                                const Eigen::MatrixXd& weights) {
   CornerUV uv = CornerUV::Zero(bs.n_triangles(), 6);
-  for (std::size_t c = 0; c < patches.cells.size(); ++c)
-    if (patches.cells[c].valid)
-      parameterise_cell(bs, patches.cells[c], weights, static_cast<int>(c), uv);
+  const auto n_cells = static_cast<int>(patches.cells.size());
+  std::vector<char> ok(n_cells, 1);
+  // Cells are independent (each writes only its own triangles' rows): the same bytes with any
+  // number of threads.
+#pragma omp parallel for schedule(dynamic, 16)
+  for (int c = 0; c < n_cells; ++c)
+    if (patches.cells[c].valid) ok[c] = parameterise_cell(bs, patches.cells[c], weights, uv);
+  for (int c = 0; c < n_cells; ++c)
+    if (!ok[c])
+      throw SolverError("param-relax: the harmonic map of cell " + std::to_string(c) +
+                        " could not be factored");
   return uv;
 }
 

@@ -63,20 +63,17 @@ ParamLocator::Hit relaxed_node(const ParamLocator& locator, const LayoutContext&
                                double tolerance) {
   ParamLocator::Hit first;
   Eigen::Vector3d x0 = Eigen::Vector3d::Zero();
-  for (Eigen::Index c = 0; c < ctx.layout.cell_nodes.rows(); ++c)
-    for (int k = 0; k < 4; ++k) {
-      if (ctx.layout.cell_nodes(c, k) != node) continue;
-      if (!ctx.patches.cells[c].valid ||
-          ctx.layout.corner(static_cast<int>(c), k) != ctx.layout.node_point[node])
-        return {};
-      const ParamLocator::Hit h = locator.locate(static_cast<int>(c), square_corner(k));
-      if (h.triangle < 0 || h.inside < -1e-6) return {};
-      const Eigen::Vector3d x = locator.position(h);
-      if (first.triangle < 0)
-        first = h, x0 = x;
-      else if ((x - x0).norm() > tolerance)
-        return {};
-    }
+  for (const auto& [c, k] : ctx.node_cells[node]) {
+    if (!ctx.patches.cells[c].valid || ctx.layout.corner(c, k) != ctx.layout.node_point[node])
+      return {};
+    const ParamLocator::Hit h = locator.locate(c, square_corner(k));
+    if (h.triangle < 0 || h.inside < -1e-6) return {};
+    const Eigen::Vector3d x = locator.position(h);
+    if (first.triangle < 0)
+      first = h, x0 = x;
+    else if ((x - x0).norm() > tolerance)
+      return {};
+  }
   return first;
 }
 
@@ -150,26 +147,28 @@ LayoutContext read_layout_context(const store::StateReader& msc) {
   ctx.moved_corner_points = unzip.moved_corner_points;
   ctx.arc_curve = arc_curves(ctx, paths);
   ctx.patches = cell_patches(ctx.bs, ctx.layout);
+  ctx.node_cells.resize(ctx.node_type.size());
+  for (Eigen::Index c = 0; c < ctx.layout.cell_nodes.rows(); ++c)
+    for (int k = 0; k < 4; ++k)
+      ctx.node_cells[ctx.layout.cell_nodes(c, k)].emplace_back(static_cast<int>(c), k);
+  ctx.point_triangle.assign(ctx.bs.n_points(), 0);
+  for (int s = ctx.bs.n_triangles() - 1; s >= 0; --s)
+    for (int i = 0; i < 3; ++i) ctx.point_triangle[ctx.bs.T(s, i)] = s;
   return ctx;
 }
 
 ParamLocator::Hit at_point(const LayoutContext& ctx, int x) {
-  for (int s = 0; s < ctx.bs.n_triangles(); ++s)
-    for (int i = 0; i < 3; ++i)
-      if (ctx.bs.T(s, i) == x) {
-        ParamLocator::Hit h{s, Eigen::Vector3d::Zero(), 0.0};
-        h.weights(i) = 1.0;
-        return h;
-      }
-  return {};
+  const int s = ctx.point_triangle[x];
+  ParamLocator::Hit h{s, Eigen::Vector3d::Zero(), 0.0};
+  for (int i = 0; i < 3; ++i)
+    if (ctx.bs.T(s, i) == x) h.weights(i) = 1.0;
+  return h;
 }
 
 ParamLocator::Hit locate_node(const ParamLocator& locator, const LayoutContext& ctx, int node) {
-  for (Eigen::Index c = 0; c < ctx.layout.cell_nodes.rows(); ++c)
-    for (int k = 0; k < 4; ++k)
-      if (ctx.layout.cell_nodes(c, k) == node && ctx.patches.cells[c].valid &&
-          ctx.layout.corner(static_cast<int>(c), k) == ctx.layout.node_point[node])
-        return locator.locate(static_cast<int>(c), square_corner(k));
+  for (const auto& [c, k] : ctx.node_cells[node])
+    if (ctx.patches.cells[c].valid && ctx.layout.corner(c, k) == ctx.layout.node_point[node])
+      return locator.locate(c, square_corner(k));
   return {};
 }
 

@@ -1,12 +1,14 @@
 #include "specquad/param/seamless_relaxation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
 
 #include <Eigen/CholmodSupport>
+#include <Eigen/Geometry>
 #include <Eigen/Sparse>
 
 #include "specquad/core/errors.hpp"
@@ -122,130 +124,261 @@ Constraints constraints(const RelaxationInput& in, const Gluing& g) {
   return c;
 }
 
-/// Sparse symmetric 2 #points system on the pattern of the subdivision's point graph.
+/// A point's master coordinates as a combination of unknown points' master coordinates:
+/// q_y = sum_j R_j q_{x_j} + c. Unknowns are the mesh vertices and the few subdivision points
+/// that cannot be interpolated; every other edge midpoint and barycentre is the average of its
+/// edge's or face's vertices (the map is linear on each input triangle, in any one cell frame),
+/// which cuts the unknowns about six-fold and changes nothing where a triangle lies in one cell.
+template <int kMax>
+struct ExpansionOf {
+  int n = 0;
+  std::array<int, kMax> point{};
+  std::array<Eigen::Matrix2d, kMax> R;
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  void add(int x, const Eigen::Matrix2d& r) {
+    for (int j = 0; j < n; ++j)
+      if (point[j] == x) {
+        R[j] += r;
+        return;
+      }
+    point[n] = x, R[n] = r, ++n;
+  }
+};
+/// A point or a corner: itself or up to three parents.
+using Expansion = ExpansionOf<3>;
+/// A difference of two corners: up to six points.
+using Difference = ExpansionOf<6>;
+
+struct Reduction {
+  std::vector<int> unknown;        ///< #points: unknown index, -1 if interpolated or fixed
+  std::vector<Expansion> expand;   ///< #points (for interpolated points)
+  std::vector<char> interpolated;  ///< #points
+  int n_unknowns = 0;
+};
+
+int corner_of(const BarycentricSubdivision& bs, int s, int x) {
+  for (int i = 0; i < 3; ++i)
+    if (bs.T(s, i) == x) return 3 * s + i;
+  return -1;
+}
+
+/// Adds parent x's contribution, weight w, to y's expansion, seen from small triangle s (which
+/// has corners at both x and y): x's master -> s's frame -> y's master.
+void add_parent(const RelaxationInput& in, const Gluing& g, const Constraints& c, int s, int x,
+                int y, double w, Expansion& e) {
+  const SquareMap to_y = g.corner_map[corner_of(*in.bs, s, y)].inverse();
+  const int cx = corner_of(*in.bs, s, x);
+  if (c.full[x]) {
+    e.c += w * to_y.apply(in.initial->block<1, 2>(s, 2 * (cx % 3)).transpose());
+  } else {
+    const SquareMap m = g.corner_map[cx].then(to_y);
+    e.add(x, w * m.rotation());
+    e.c += w * m.shift;
+  }
+}
+
+bool all_valid(const RelaxationInput& in, const PointCorners& pc, int y) {
+  for (int i = pc.offsets[y]; i < pc.offsets[y + 1]; ++i)
+    if (!in.patches->cells[in.patches->triangle_cell[pc.corners[i] / 3]].valid) return false;
+  return pc.offsets[y] < pc.offsets[y + 1];
+}
+
+Reduction reduce(const RelaxationInput& in, const PointCorners& pc, const Gluing& g,
+                 const Constraints& c) {
+  const BarycentricSubdivision& bs = *in.bs;
+  Reduction r{std::vector<int>(bs.n_points(), -1), std::vector<Expansion>(bs.n_points()),
+              std::vector<char>(bs.n_points(), 0), 0};
+  auto plain = [&](int y) { return !c.full[y] && !g.singular[y] && all_valid(in, pc, y); };
+  // Edge midpoints: from the two small triangles on either side of the half-edge at each end.
+  for (int s = 0; s < bs.n_triangles(); s += 2) {  // (t, k, 0): corners p, m, b
+    const int m = bs.T(s, 1);
+    if (r.interpolated[m] || !plain(m)) continue;
+    const int p = bs.T(s, 0), q = bs.T(s + 1, 1);  // (t, k, 1): m, q, b
+    Expansion e;
+    add_parent(in, g, c, s, p, m, 0.5, e);
+    add_parent(in, g, c, s + 1, q, m, 0.5, e);
+    r.expand[m] = e;
+    r.interpolated[m] = 1;
+  }
+  // Barycentres of faces whose midpoints are not fixed.
+  for (int t = 0; t < bs.n_faces; ++t) {
+    const int b = bs.face_vertex(t);
+    bool ok = plain(b);
+    for (int k = 0; k < 3 && ok; ++k) ok = !c.full[bs.T(6 * t + 2 * k, 1)];
+    if (!ok) continue;
+    Expansion e;
+    for (int k = 0; k < 3; ++k)
+      add_parent(in, g, c, 6 * t + 2 * k, bs.T(6 * t + 2 * k, 0), b, 1.0 / 3.0, e);
+    r.expand[b] = e;
+    r.interpolated[b] = 1;
+  }
+  for (int y = 0; y < bs.n_points(); ++y)
+    if (!r.interpolated[y] && !c.full[y] && pc.offsets[y] < pc.offsets[y + 1])
+      r.unknown[y] = r.n_unknowns++;
+  return r;
+}
+
+/// A corner's uv as an expansion over unknown points (their master coordinates).
+Expansion corner_expansion(const RelaxationInput& in, const Gluing& g, const Constraints& c,
+                           const Reduction& red, int corner) {
+  const int s = corner / 3, y = in.bs->T(s, corner % 3);
+  Expansion out;
+  if (c.full[y]) {
+    out.c = in.initial->block<1, 2>(s, 2 * (corner % 3)).transpose();
+    return out;
+  }
+  const SquareMap& m = g.corner_map[corner];
+  const Eigen::Matrix2d R = m.rotation();
+  if (!red.interpolated[y]) {
+    out.add(red.unknown[y], R);
+  } else {
+    const Expansion& e = red.expand[y];
+    for (int j = 0; j < e.n; ++j) out.add(red.unknown[e.point[j]], R * e.R[j]);
+    out.c = R * e.c;
+  }
+  out.c += m.shift;
+  return out;
+}
+
+/// Sparse symmetric system over the unknowns (2 each), on the pattern of the unknowns that
+/// share a small triangle.
 struct System {
-  std::vector<int> row_points_offsets, row_points;  ///< CSR of point neighbours (incl. self)
+  std::vector<int> offsets, columns;  ///< CSR of unknown neighbours (incl. self), sorted
   Eigen::SparseMatrix<double> H;
   Eigen::VectorXd g;
-  int position(int x, int y) const {  // index of y in x's sorted list
-    const auto b = row_points.begin() + row_points_offsets[x];
-    const auto e = row_points.begin() + row_points_offsets[x + 1];
-    return static_cast<int>(std::lower_bound(b, e, y) - b);
-  }
-  double& at(int x, int a, int y, int b) {  // entry (2x + a, 2y + b)
-    const int n = row_points_offsets[x + 1] - row_points_offsets[x];
-    const int start = 4 * row_points_offsets[x] + a * 2 * n;  // columns 2x, 2x+1 follow each other
-    return H.valuePtr()[start + 2 * position(x, y) + b];
+  double& at(int x, int a, int y, int b) {  // entry (2x + a, 2y + b), stored in column 2x + a
+    const int n = offsets[x + 1] - offsets[x];
+    const auto first = columns.begin() + offsets[x];
+    const int pos = static_cast<int>(std::lower_bound(first, first + n, y) - first);
+    return H.valuePtr()[4 * offsets[x] + a * 2 * n + 2 * pos + b];
   }
 };
 
-System allocate(const BarycentricSubdivision& bs) {
+/// One term of the energy: a triangle (a small one, or a whole input face lying in one cell)
+/// with its corners as expansions and the weight of each edge (corner i to corner i+1).
+struct Element {
+  std::array<Expansion, 3> corner;
+  std::array<double, 3> weight{};
+};
+
+System allocate(const std::vector<Element>& elements, int n_unknowns) {
+  std::vector<std::vector<int>> nb(n_unknowns);
+  for (int x = 0; x < n_unknowns; ++x) nb[x].push_back(x);
+  for (const Element& el : elements) {
+    std::array<int, 9> pts{};
+    int n = 0;
+    for (const Expansion& e : el.corner)
+      for (int j = 0; j < e.n; ++j) pts[n++] = e.point[j];
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        if (pts[i] != pts[j]) nb[pts[i]].push_back(pts[j]);
+  }
   System sys;
-  const int n = bs.n_points();
-  std::vector<std::vector<int>> nb(n);
-  for (int x = 0; x < n; ++x) nb[x].push_back(x);
-  for (int s = 0; s < bs.n_triangles(); ++s)
-    for (int i = 0; i < 3; ++i) {
-      nb[bs.T(s, i)].push_back(bs.T(s, (i + 1) % 3));
-      nb[bs.T(s, (i + 1) % 3)].push_back(bs.T(s, i));
-    }
-  sys.row_points_offsets.assign(1, 0);
+  sys.offsets.assign(1, 0);
   for (auto& l : nb) {
     std::sort(l.begin(), l.end());
     l.erase(std::unique(l.begin(), l.end()), l.end());
-    sys.row_points.insert(sys.row_points.end(), l.begin(), l.end());
-    sys.row_points_offsets.push_back(static_cast<int>(sys.row_points.size()));
+    sys.columns.insert(sys.columns.end(), l.begin(), l.end());
+    sys.offsets.push_back(static_cast<int>(sys.columns.size()));
   }
-  // Column-major storage of a symmetric matrix = row-major: column 2x + a lists 2y + b.
-  sys.H.resize(2 * n, 2 * n);
-  sys.H.resizeNonZeros(4 * static_cast<Eigen::Index>(sys.row_points.size()));
+  sys.H.resize(2 * n_unknowns, 2 * n_unknowns);
+  sys.H.resizeNonZeros(4 * static_cast<Eigen::Index>(sys.columns.size()));
   int* outer = sys.H.outerIndexPtr();
   int* inner = sys.H.innerIndexPtr();
   int k = 0;
-  for (int x = 0; x < n; ++x)
+  for (int x = 0; x < n_unknowns; ++x)
     for (int a = 0; a < 2; ++a) {
       outer[2 * x + a] = k;
-      for (int p = sys.row_points_offsets[x]; p < sys.row_points_offsets[x + 1]; ++p)
-        for (int b = 0; b < 2; ++b) inner[k++] = 2 * sys.row_points[p] + b;
+      for (int p = sys.offsets[x]; p < sys.offsets[x + 1]; ++p)
+        for (int b = 0; b < 2; ++b) inner[k++] = 2 * sys.columns[p] + b;
     }
-  outer[2 * n] = k;
+  outer[2 * n_unknowns] = k;
   std::fill(sys.H.valuePtr(), sys.H.valuePtr() + k, 0.0);
-  sys.g = Eigen::VectorXd::Zero(2 * n);
+  sys.g = Eigen::VectorXd::Zero(2 * n_unknowns);
   return sys;
 }
 
-/// A corner's uv as an affine function of its point's master coordinates: uv = M q + t
-/// (M = 0 for fully fixed points, whose value is their initial one).
-void corner_affine(const RelaxationInput& in, const Gluing& g, const Constraints& c, int corner,
-                   Eigen::Matrix2d& M, Eigen::Vector2d& t) {
-  const int x = in.bs->T(corner / 3, corner % 3);
-  if (c.full[x]) {
-    M.setZero();
-    t = in.initial->block<1, 2>(corner / 3, 2 * (corner % 3)).transpose();
-    return;
-  }
-  M = g.corner_map[corner].rotation();
-  t = g.corner_map[corner].shift;
-}
-
-void assemble(const RelaxationInput& in, const Gluing& g, const Constraints& c, System& sys) {
-  const BarycentricSubdivision& bs = *in.bs;
-  Eigen::Matrix2d Ma, Mb;
-  Eigen::Vector2d ta, tb;
-  for (int s = 0; s < bs.n_triangles(); ++s)
-    for (int i = 0; i < 3 && in.patches->cells[in.patches->triangle_cell[s]].valid; ++i) {
-      const double w = (*in.weights)(s, i);
-      const int j = (i + 1) % 3, a = bs.T(s, i), b = bs.T(s, j);
-      corner_affine(in, g, c, 3 * s + i, Ma, ta);
-      corner_affine(in, g, c, 3 * s + j, Mb, tb);
-      const Eigen::Vector2d d = ta - tb;
-      const Eigen::Matrix2d AA = w * Ma.transpose() * Ma, BB = w * Mb.transpose() * Mb;
-      const Eigen::Matrix2d AB = -w * Ma.transpose() * Mb;
-      const Eigen::Vector2d ga = -w * Ma.transpose() * d, gb = w * Mb.transpose() * d;
-      for (int r = 0; r < 2; ++r) {
-        for (int q = 0; q < 2; ++q) {
-          sys.at(a, r, a, q) += AA(r, q);
-          sys.at(b, r, b, q) += BB(r, q);
-          sys.at(a, r, b, q) += AB(r, q);
-          sys.at(b, r, a, q) += AB(q, r);
-        }
-        sys.g(2 * a + r) += ga(r);
-        sys.g(2 * b + r) += gb(r);
+/// Adds w |E_a - E_b|^2 for each edge of each small triangle: the three edges are summed into
+/// one small dense form over the triangle's points first, then scattered once per point pair.
+void assemble(const std::vector<Element>& elements, System& sys) {
+  constexpr int kMaxPoints = 9;
+  std::array<int, kMaxPoints> pts{};
+  Eigen::Matrix<double, 2 * kMaxPoints, 2 * kMaxPoints> h;
+  Eigen::Matrix<double, 2 * kMaxPoints, 1> grad;
+  for (const Element& el : elements) {
+    int n = 0;
+    auto slot = [&](int x) {
+      for (int j = 0; j < n; ++j)
+        if (pts[j] == x) return j;
+      pts[n] = x;
+      return n++;
+    };
+    h.setZero();
+    grad.setZero();
+    for (int i = 0; i < 3; ++i) {
+      const double w = el.weight[i];
+      const Expansion& ea = el.corner[i];
+      const Expansion& eb = el.corner[(i + 1) % 3];
+      Difference d;  // ea - eb
+      for (int j = 0; j < ea.n; ++j) d.add(ea.point[j], ea.R[j]);
+      for (int j = 0; j < eb.n; ++j) d.add(eb.point[j], -eb.R[j]);
+      d.c = ea.c - eb.c;
+      std::array<int, 6> at{};
+      for (int u = 0; u < d.n; ++u) at[u] = slot(d.point[u]);
+      for (int u = 0; u < d.n; ++u) {
+        grad.segment<2>(2 * at[u]) -= w * d.R[u].transpose() * d.c;
+        for (int v = 0; v < d.n; ++v)
+          h.block<2, 2>(2 * at[u], 2 * at[v]) += w * d.R[u].transpose() * d.R[v];
       }
     }
-}
-
-/// Master-frame starting values (the first corner's initial uv) and a small pull towards them,
-/// which removes the translations a closed or cylindrical layout would leave free.
-Eigen::VectorXd regularise(const RelaxationInput& in, const PointCorners& pc, const Gluing& g,
-                           System& sys) {
-  const int n = in.bs->n_points();
-  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(2 * n);
-  for (int x = 0; x < n; ++x) {
-    const int corner = first_valid_corner(*in.patches, pc, x);
-    if (corner < 0) continue;
-    const Eigen::Vector2d uv = in.initial->block<1, 2>(corner / 3, 2 * (corner % 3)).transpose();
-    q0.segment<2>(2 * x) = g.corner_map[corner].inverse().apply(uv);
-  }
-  const double eps = 1e-9 * (sys.H.diagonal().sum() / std::max(1, 2 * n));
-  for (int x = 0; x < n; ++x)
-    for (int a = 0; a < 2; ++a) {
-      sys.at(x, a, x, a) += eps;
-      sys.g(2 * x + a) += eps * q0(2 * x + a);
+    for (int u = 0; u < n; ++u) {
+      sys.g.segment<2>(2 * pts[u]) += grad.segment<2>(2 * u);
+      for (int v = 0; v < n; ++v) {
+        // Column 2 pts[v] + b holds rows 2 pts[u] + a at one offset.
+        const int x = pts[v], y = pts[u];
+        const int len = sys.offsets[x + 1] - sys.offsets[x];
+        const auto first = sys.columns.begin() + sys.offsets[x];
+        const int pos = static_cast<int>(std::lower_bound(first, first + len, y) - first);
+        double* col0 = sys.H.valuePtr() + 4 * sys.offsets[x] + 2 * pos;
+        double* col1 = col0 + 2 * len;
+        col0[0] += h(2 * u, 2 * v), col0[1] += h(2 * u + 1, 2 * v);
+        col1[0] += h(2 * u, 2 * v + 1), col1[1] += h(2 * u + 1, 2 * v + 1);
+      }
     }
-  return q0;
+  }
 }
 
-/// Eliminates fixed coordinates (and fully fixed points) symmetrically.
-void eliminate(const Constraints& c, System& sys) {
+/// A small pull of every unknown towards its starting value (the per-cell maps), which removes
+/// the translations a closed or cylindrical layout would leave free.
+void regularise(const RelaxationInput& in, const PointCorners& pc, const Gluing& g,
+                const Reduction& red, System& sys) {
+  const double eps = 1e-9 * (sys.H.diagonal().sum() / std::max<Eigen::Index>(1, sys.H.rows()));
+  for (int y = 0; y < in.bs->n_points(); ++y) {
+    const int u = red.unknown[y];
+    if (u < 0) continue;
+    const int corner = first_valid_corner(*in.patches, pc, y);
+    Eigen::Vector2d q0 = Eigen::Vector2d::Zero();
+    if (corner >= 0)
+      q0 = g.corner_map[corner].inverse().apply(
+          in.initial->block<1, 2>(corner / 3, 2 * (corner % 3)).transpose());
+    for (int a = 0; a < 2; ++a) {
+      sys.at(u, a, u, a) += eps;
+      sys.g(2 * u + a) += eps * q0(a);
+    }
+  }
+}
+
+/// Eliminates the coordinates the curves fix, symmetrically.
+void eliminate(const Constraints& c, const Reduction& red, System& sys) {
   const Eigen::Index n2 = sys.H.rows();
   Eigen::VectorXd val = Eigen::VectorXd::Zero(n2);
   std::vector<char> fixed(n2, 0);
-  for (std::size_t x = 0; x < c.value.size(); ++x)
-    for (int a = 0; a < 2; ++a) {
-      if (c.full[x] || !std::isnan(c.value[x](a))) fixed[2 * x + a] = 1;
-      if (!c.full[x] && !std::isnan(c.value[x](a))) val(2 * x + a) = c.value[x](a);
-    }
+  for (std::size_t y = 0; y < c.value.size(); ++y) {
+    const int u = red.unknown[y];
+    if (u < 0) continue;
+    for (int a = 0; a < 2; ++a)
+      if (!std::isnan(c.value[y](a))) fixed[2 * u + a] = 1, val(2 * u + a) = c.value[y](a);
+  }
   for (Eigen::Index col = 0; col < n2; ++col)
     for (Eigen::SparseMatrix<double>::InnerIterator it(sys.H, col); it; ++it) {
       const Eigen::Index row = it.row();
@@ -256,6 +389,55 @@ void eliminate(const Constraints& c, System& sys) {
     }
   for (Eigen::Index k = 0; k < n2; ++k)
     if (fixed[k]) sys.g(k) = val(k);
+}
+
+/// Half the cotangent of the angle at corner k of input face t, clamped like harmonic_weights.
+double face_weight(const BarycentricSubdivision& bs, int t, int k) {
+  const Eigen::Vector3d o = bs.X.row(bs.F(t, k));
+  const Eigen::Vector3d a = Eigen::Vector3d(bs.X.row(bs.F(t, (k + 1) % 3))) - o;
+  const Eigen::Vector3d b = Eigen::Vector3d(bs.X.row(bs.F(t, (k + 2) % 3))) - o;
+  const double cross = a.cross(b).norm();
+  return std::max(0.5 * (cross > 0 ? a.dot(b) / cross : 0.0), 1e-4);
+}
+
+/// The energy's elements: an input face whose six small triangles lie in one valid cell and
+/// whose midpoints and barycentre are interpolated is one linear triangle (cotangent weights of
+/// the face); every other small triangle of a valid cell is its own element.
+std::vector<Element> energy_elements(const RelaxationInput& in, const Gluing& g,
+                                     const Constraints& c, const Reduction& red) {
+  const BarycentricSubdivision& bs = *in.bs;
+  const auto& cell = in.patches->triangle_cell;
+  std::vector<Element> out;
+  for (int t = 0; t < bs.n_faces; ++t) {
+    bool clean = in.patches->cells[cell[6 * t]].valid && red.interpolated[bs.face_vertex(t)];
+    for (int j = 1; j < 6 && clean; ++j) clean = cell[6 * t + j] == cell[6 * t];
+    for (int k = 0; k < 3 && clean; ++k) clean = red.interpolated[bs.T(6 * t + 2 * k, 1)];
+    if (clean) {
+      Element el;
+      for (int k = 0; k < 3; ++k) {
+        el.corner[k] = corner_expansion(in, g, c, red, 3 * (6 * t + 2 * k));  // F(t,k)
+        el.weight[k] = face_weight(bs, t, (k + 2) % 3);  // edge k is opposite corner k+2
+      }
+      out.push_back(el);
+      continue;
+    }
+    for (int s = 6 * t; s < 6 * t + 6; ++s) {
+      if (!in.patches->cells[cell[s]].valid) continue;
+      Element el;
+      for (int i = 0; i < 3; ++i) {
+        el.corner[i] = corner_expansion(in, g, c, red, 3 * s + i);
+        el.weight[i] = (*in.weights)(s, i);
+      }
+      out.push_back(el);
+    }
+  }
+  return out;
+}
+
+Eigen::Vector2d evaluate(const Expansion& e, const Eigen::VectorXd& q) {
+  Eigen::Vector2d uv = e.c;
+  for (int j = 0; j < e.n; ++j) uv += e.R[j] * q.segment<2>(2 * e.point[j]);
+  return uv;
 }
 
 }  // namespace
@@ -276,10 +458,12 @@ RelaxationResult seamless_relaxation(const RelaxationInput& in) {
   const PointCorners pc = point_corners(bs);
   const Gluing g = glue(bs, *in.patches, pc);
   const Constraints c = constraints(in, g);
-  System sys = allocate(bs);
-  assemble(in, g, c, sys);
-  regularise(in, pc, g, sys);
-  eliminate(c, sys);
+  const Reduction red = reduce(in, pc, g, c);
+  const std::vector<Element> elements = energy_elements(in, g, c, red);
+  System sys = allocate(elements, red.n_unknowns);
+  assemble(elements, sys);
+  regularise(in, pc, g, red, sys);
+  eliminate(c, red, sys);
 
   RelaxationResult r;
   const auto t0 = std::chrono::steady_clock::now();
@@ -295,15 +479,11 @@ RelaxationResult seamless_relaxation(const RelaxationInput& in) {
   const Eigen::VectorXd q = solver.solve(sys.g);
   r.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  Eigen::Matrix2d M;
-  Eigen::Vector2d t;
   r.uv = *in.initial;
   for (int s = 0; s < bs.n_triangles(); ++s)
-    for (int i = 0; i < 3 && in.patches->cells[in.patches->triangle_cell[s]].valid; ++i) {
-      const int x = bs.T(s, i);
-      corner_affine(in, g, c, 3 * s + i, M, t);
-      r.uv.block<1, 2>(s, 2 * i) = (M * q.segment<2>(2 * x) + t).transpose();
-    }
+    for (int i = 0; i < 3 && in.patches->cells[in.patches->triangle_cell[s]].valid; ++i)
+      r.uv.block<1, 2>(s, 2 * i) =
+          evaluate(corner_expansion(in, g, c, red, 3 * s + i), q).transpose();
   for (int x = 0; x < bs.n_points(); ++x) {
     r.n_points_fixed += c.full[x];
     r.n_singular_points += g.singular[x];

@@ -31,6 +31,8 @@ struct LayoutContext {
   BarycentricSubdivision bs;
   QuadLayout layout;
   CellPatches patches;
+  std::vector<std::vector<std::pair<int, int>>> node_cells;  ///< per node: (cell, corner k)
+  std::vector<int> point_triangle;       ///< per subdivision point: a small triangle at it
   int n_tails_unzipped = 0;              ///< merged arc pairs separated (merged_arcs.hpp)
   std::vector<int> moved_corner_points;  ///< corners moved to merge points (held fixed)
 };
