@@ -2,7 +2,7 @@
 import json
 import math
 
-from harness import expect, expect_equal, expected_failure, load_npy, metrics, run
+from harness import expect, expect_equal, load_npy, metrics, run
 import harness
 
 
@@ -75,7 +75,7 @@ def case_square_catmull_clark_2_levels():
     check_square(("--levels", "2"), 64 * 16, "-cc2")
 
 
-def case_star_pure_quad_no_inversion():
+def case_star_quality_targets():
     out, r = quad_chain("star", *example_args("star"))
     print(f"star: {r['n_quads']} quads, {r['n_singularities']} singularities, min SJ "
           f"{r['min_scaled_jacobian']:.3f}, alignment {r['feature_alignment_fraction']:.3f}, "
@@ -84,12 +84,6 @@ def case_star_pure_quad_no_inversion():
     expect(r["pure_quad"], "star: pure quad")
     expect_equal(r["n_inverted_quads"], 0, "star inverted quads")
     expect(r["feature_alignment_fraction"] >= 0.99, "star: boundary alignment")
+    expect(r["min_scaled_jacobian"] >= 0.3, f"star min scaled Jacobian {r['min_scaled_jacobian']}")
     p = metrics(out / "param")
     expect(p["n_cells_parameterised"] >= 0.95 * p["n_cells"], "star: cells parameterised")
-
-
-@expected_failure("min scaled Jacobian 0.20 on star: the quads at the star's tips and concave "
-                  "corners keep the layout's shape there (merged arcs, corners held fixed)")
-def case_star_min_scaled_jacobian_target():
-    _, r = quad_chain("star", *example_args("star"), tag="-sj")
-    expect(r["min_scaled_jacobian"] >= 0.3, f"star min scaled Jacobian {r['min_scaled_jacobian']}")
