@@ -19,15 +19,18 @@ def example_args(model):
     return args
 
 
-def quad_chain(model, *prep_args, tag="", subdivide_args=()):
-    """Every stage from prep to quad, then mesh-report; returns (out dir, report metrics)."""
+def quad_chain(model, *prep_args, tag="", subdivide_args=(), vibration=False):
+    """Every stage from prep to quad (vibration enhancement if asked), then mesh-report;
+    returns (out dir, report metrics)."""
     out = harness.OUT / (model + tag)
-    names = ("prep", "ops", "qe", "msc", "param", "quad")
+    names = ("prep", "ops", "qe", "vib", "msc", "param", "quad")
     s = {n: out / n for n in names}
     run("prep-features", "--mesh", harness.example(model), "--out", s["prep"], *prep_args)
     run("build-operators", "--in", s["prep"], "--out", s["ops"])
     run("solve-qe", "--in", s["ops"], "--out", s["qe"])
-    run("extract-msc", "--in", s["qe"], "--out", s["msc"])
+    if vibration:
+        run("enhance-vibration", "--in", s["qe"], "--out", s["vib"])
+    run("extract-msc", "--in", s["vib" if vibration else "qe"], "--out", s["msc"])
     run("param-relax", "--in", s["msc"], "--out", s["param"])
     run("subdivide", "--in", s["param"], "--out", s["quad"], *subdivide_args)
     run("mesh-report", "--in", s["quad"], "--out", out / "report.json", "--quiet")
@@ -87,3 +90,19 @@ def case_star_quality_targets():
     expect(r["min_scaled_jacobian"] >= 0.3, f"star min scaled Jacobian {r['min_scaled_jacobian']}")
     p = metrics(out / "param")
     expect(p["n_cells_parameterised"] >= 0.95 * p["n_cells"], "star: cells parameterised")
+
+
+def case_fandisk_featuredist_targets():
+    """fandisk at about 1,000 quads, denser near its features (the issue's size-fidelity case),
+    through the default pipeline (with vibration enhancement: without it this layout has 141
+    irregular nodes and size fidelity 0.47)."""
+    args = [a for a in example_args("fandisk")]
+    i = args.index("--density")
+    args[i + 1] = "featuredist:3"
+    out, r = quad_chain("fandisk", *args, vibration=True)
+    print(f"fandisk featuredist: {r['n_quads']} quads, {r['n_singularities']} singularities, "
+          f"{r['n_inverted_quads']} inverted, min SJ {r['min_scaled_jacobian']:.3f}, alignment "
+          f"{r['feature_alignment_fraction']:.3f}, Hausdorff {r['hausdorff_fraction_of_diagonal']:.4f},"
+          f" size fidelity {r['size_rms_log2_ratio']:.3f}")
+    expect(r["pure_quad"], "fandisk: pure quad")
+    expect(r["size_rms_log2_ratio"] <= 0.25, f"fandisk size fidelity {r['size_rms_log2_ratio']}")
