@@ -106,3 +106,17 @@ def case_fandisk_featuredist_targets():
           f" size fidelity {r['size_rms_log2_ratio']:.3f}")
     expect(r["pure_quad"], "fandisk: pure quad")
     expect(r["size_rms_log2_ratio"] <= 0.25, f"fandisk size fidelity {r['size_rms_log2_ratio']}")
+
+
+def case_same_bytes_twice():
+    """param-relax (per-cell maps in parallel) and subdivide give the same bytes on a rerun."""
+    out, _ = quad_chain("square", "--lambda", -(4 * math.pi) ** 2, tag="-again",
+                        subdivide_args=("--levels", "1"))
+    run("param-relax", "--in", out / "msc", "--out", out / "param2")
+    run("subdivide", "--in", out / "param2", "--out", out / "quad2", "--levels", "1")
+    for name in ("sector_uv.npy", "node_position.npy"):
+        expect((out / "param" / name).read_bytes() == (out / "param2" / name).read_bytes(),
+               f"param-relax {name} differs on a rerun")
+    for name in ("quad.obj", "quad.msh", "quad.inp"):
+        expect((out / "quad" / name).read_bytes() == (out / "quad2" / name).read_bytes(),
+               f"subdivide {name} differs on a rerun")
