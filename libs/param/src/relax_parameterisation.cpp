@@ -77,6 +77,29 @@ ParamLocator::Hit relaxed_node(const ParamLocator& locator, const LayoutContext&
   return first;
 }
 
+/// What to tell the user about the first non-quad cell of the layout.
+InvalidInput not_quad_layout(const LayoutContext& ctx, std::int64_t c, int kind) {
+  std::string what = "param-relax: cell " + std::to_string(c) + " of the msc state is not a quad";
+  if (kind == 1) {  // repeated node: find it
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b)
+        if (ctx.layout.cell_nodes(c, a) == ctx.layout.cell_nodes(c, b)) {
+          const int n = ctx.layout.cell_nodes(c, a);
+          what += " (node " + std::to_string(n) + " twice";
+          if (ctx.node_curve(n) >= 0)
+            what += ", on curve " + std::to_string(ctx.node_curve(n)) +
+                    ": a curve that ends inside the surface leaves a cell on both sides of its "
+                    "last arc";
+          what += ")";
+          a = b = 4;
+        }
+  }
+  return InvalidInput(what +
+                      "; param-relax needs a pure-quad layout: raise FEATURE_ANGLE or "
+                      "MIN_FRAGMENT so no feature curve ends in a smooth region, change "
+                      "QUADS, or rerun extract-msc with a larger --persistence");
+}
+
 }  // namespace
 
 double mean_arc_chord(const LayoutContext& ctx) {
@@ -131,10 +154,7 @@ LayoutContext read_layout_context(const store::StateReader& msc) {
   ctx.layout.sector_cell.assign(sector.data(), sector.data() + sector.size());
   const store::NpyArray kind = msc.read_array("cell_kind");
   for (std::int64_t c = 0; c < kind.size(); ++c)
-    if (kind.as<std::uint8_t>()[c] != 0)
-      throw InvalidInput("param-relax: cell " + std::to_string(c) +
-                         " of the msc state is not a quad; param-relax needs a pure-quad layout "
-                         "(rerun extract-msc with --repair or a larger --persistence)");
+    if (kind.as<std::uint8_t>()[c] != 0) throw not_quad_layout(ctx, c, kind.as<std::uint8_t>()[c]);
   const store::NpyArray offsets = msc.read_array("arc_offsets");
   const Eigen::VectorXi ids = int_vector(msc, "arc_point_ids");
   const std::vector<std::int64_t> off(offsets.as<std::int64_t>(),
