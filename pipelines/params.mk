@@ -39,6 +39,8 @@ RELAX ?= 1
 # subdivide: SUBDIV=K Catmull-Clark levels (4^K quads per cell); RESAMPLE=N an N x N grid per cell
 SUBDIV ?= 0
 RESAMPLE ?= 1
+# subdivide: UNTANGLE=0 leaves inverted or badly shaped quads as the layout made them
+UNTANGLE ?= 1
 
 # LAMBDA wins over QUADS, so LAMBDA=-2000 on the command line overrides an example's QUADS.
 WAVE_ARGS := $(if $(strip $(LAMBDA)),--lambda $(LAMBDA),$(if $(strip $(QUADS)),--target-quads $(QUADS)))
@@ -52,7 +54,8 @@ QE_ARGS := --solver $(SOLVER) --mode $(QE_MODE)
 MSC_ARGS := --persistence $(PERSISTENCE)
 VIB_ARGS := --iters $(VIB_ITERS) --omega $(VIB_OMEGA) --xi $(VIB_XI)
 PARAM_ARGS := $(if $(filter 0 no false,$(RELAX)),--no-relax)
-QUAD_ARGS := --resample $(RESAMPLE) $(if $(filter-out 0,$(SUBDIV)),--levels $(SUBDIV))
+QUAD_ARGS := --resample $(RESAMPLE) $(if $(filter-out 0,$(SUBDIV)),--levels $(SUBDIV)) \
+  $(if $(filter 0 no false,$(UNTANGLE)),--no-untangle)
 
 .PHONY: help
 help:
@@ -61,5 +64,5 @@ help:
 	@echo "  LAMBDA=$(LAMBDA)  QUADS=$(QUADS)  DENSITY=$(DENSITY)  FEATURES=$(FEATURES)"
 	@echo "  FEATURE_ANGLE=$(FEATURE_ANGLE)  CORNER_ANGLE=$(CORNER_ANGLE)  MIN_FRAGMENT=$(MIN_FRAGMENT)"
 	@echo "  STENCIL_CONDITION=$(STENCIL_CONDITION)  DEPENDENCE_TOL=$(DEPENDENCE_TOL)  SOLVER=$(SOLVER)  QE_MODE=$(QE_MODE)  PERSISTENCE=$(PERSISTENCE)"
-	@echo "  REFINE=$(REFINE)  REFINE_MU=$(REFINE_MU)  REPAIR=$(REPAIR)  VIB_ITERS=$(VIB_ITERS)  RELAX=$(RELAX)  SUBDIV=$(SUBDIV)  RESAMPLE=$(RESAMPLE)"
+	@echo "  REFINE=$(REFINE)  REFINE_MU=$(REFINE_MU)  REPAIR=$(REPAIR)  VIB_ITERS=$(VIB_ITERS)  RELAX=$(RELAX)  SUBDIV=$(SUBDIV)  RESAMPLE=$(RESAMPLE)  UNTANGLE=$(UNTANGLE)"
 	@echo "Targets: all (default), $(STATE)/<stage> for stage in $(STAGES), test, build, deps, clean"

@@ -11,6 +11,7 @@
 #include "specquad/quadmesh/quad_export.hpp"
 #include "specquad/subdivide/catmull_clark.hpp"
 #include "specquad/subdivide/resample_layout.hpp"
+#include "specquad/subdivide/untangle.hpp"
 
 using namespace specquad;
 
@@ -18,8 +19,9 @@ namespace {
 
 struct Options {
   std::string in, out;
-  int resample = 0;  ///< N x N samples per cell; 0 = not asked for
-  int levels = 0;    ///< Catmull-Clark levels
+  int resample = 0;      ///< N x N samples per cell; 0 = not asked for
+  int levels = 0;        ///< Catmull-Clark levels
+  bool untangle = true;  ///< repair inverted / badly shaped quads locally
 };
 
 param::CellParameterisation read_parameterisation(const store::StateReader& s) {
@@ -76,15 +78,18 @@ void run(const Options& o, const std::string& command) {
   subdivide::SurfacePoints points;
   quadmesh::QuadMesh m = subdivide::resample_layout(ctx, p, nodes, n, &points);
   double projection_move = 0.0;
-  if (o.levels > 0 || points.n_interpolated > 0) {
-    timer.start("catmull-clark and projection");
+  subdivide::UntangleResult untangled;
+  {
     const spatial::TriangleQuery surface(ctx.V, ctx.F);
     const subdivide::ProjectionTarget target = projection_target(ctx, surface);
+    timer.start("catmull-clark and projection");
     if (points.n_interpolated > 0) projection_move = subdivide::project_onto_input(target, m);
     for (int level = 0; level < o.levels; ++level) {
       m = subdivide::catmull_clark(m);
       projection_move = std::max(projection_move, subdivide::project_onto_input(target, m));
     }
+    timer.start("untangle");
+    untangled = subdivide::untangle(target, m, 0.3, o.untangle ? 20 : 0);
   }
   subdivide::to_input_coordinates(ctx.to_input, m);
 
@@ -92,7 +97,7 @@ void run(const Options& o, const std::string& command) {
   state.timer() = timer;
   state.timer().start("write state");
   state.set_command(command);
-  state.parameters() = store::Json{{"resample", n}, {"levels", o.levels}};
+  state.parameters() = store::Json{{"resample", n}, {"levels", o.levels}, {"untangle", o.untangle}};
   state.add_input_state("param", param_state);
   write_outputs(m, state);
   if (o.levels == 0) {
@@ -108,6 +113,11 @@ void run(const Options& o, const std::string& command) {
   mt["worst_sample_miss"] = points.worst_miss;
   mt["n_samples_interpolated"] = points.n_interpolated;
   mt["max_projection_move"] = projection_move;
+  mt["untangle_moves"] = untangled.n_moves;
+  mt["min_scaled_jacobian_before_untangle"] = untangled.min_before;
+  mt["min_scaled_jacobian"] = untangled.min_after;
+  mt["n_inverted_before_untangle"] = untangled.n_inverted_before;
+  mt["n_inverted"] = untangled.n_inverted_after;
   state.timer().stop();
   log_info("subdivide: " + std::to_string(m.Q.rows()) + " quads, " + std::to_string(m.V.rows()) +
            " vertices, " + std::to_string(m.curve_edges.rows()) + " curve edges");
@@ -135,6 +145,11 @@ int main(int argc, char** argv) {
                  "surface (curve vertices onto their curve)")
       ->capture_default_str()
       ->check(CLI::Range(0, 6));
+  app.add_flag("--untangle,!--no-untangle", o.untangle,
+               "Move vertices of quads with scaled Jacobian below 0.3 towards the parallelogram "
+               "point, projected back onto the input (curve vertices along their curve, corners "
+               "fixed), keeping a move only if the worst quad around the vertex improves "
+               "(default on)");
   add_common_options(app);
   return stage_main(app, argc, argv, [&] { run(o, command_line(argc, argv)); });
 }

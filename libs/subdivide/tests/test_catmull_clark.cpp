@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "specquad/subdivide/catmull_clark.hpp"
+#include "specquad/subdivide/untangle.hpp"
 
 using namespace specquad;
 
@@ -99,4 +100,26 @@ TEST_CASE("projection puts vertices on the surface and curve vertices on their c
   CHECK((m.V.row(0) - Eigen::RowVector3d(1, 0, 0)).norm() < 1e-12);  // onto curve y = 0
   CHECK((m.V.row(1) - Eigen::RowVector3d(2, 1, 0)).norm() < 1e-12);
   CHECK((m.V.row(2) - Eigen::RowVector3d(2, 2, 0)).norm() < 1e-12);
+}
+
+TEST_CASE("untangle repairs a folded quad on a plane and leaves good quads alone", "[subdivide]") {
+  Eigen::MatrixXd V(4, 3);
+  V << -1, -1, 0, 5, -1, 0, 5, 5, 0, -1, 5, 0;
+  Eigen::MatrixXi F(2, 3);
+  F << 0, 1, 2, 0, 2, 3;
+  const spatial::TriangleQuery surface(V, F);
+  const subdivide::ProjectionTarget t{&surface, Eigen::MatrixXi(0, 2), Eigen::VectorXi(0)};
+  quadmesh::QuadMesh m = grid(3);
+  m.V.row(5) << 2.6, 2.7, 0.0;  // interior vertex (1,1) pushed past (2,2): folds its quads
+  CHECK(subdivide::scaled_jacobian(m, 4) <= 0);  // the centre quad (5, 6, 10, 9)
+  const quadmesh::QuadMesh good = grid(3);
+  const subdivide::UntangleResult r = subdivide::untangle(t, m);
+  CHECK(r.n_inverted_before > 0);
+  CHECK(r.n_inverted_after == 0);
+  CHECK(r.min_after > r.min_before);
+  for (Eigen::Index q = 0; q < m.Q.rows(); ++q) CHECK(subdivide::scaled_jacobian(m, q) > 0);
+  quadmesh::QuadMesh same = good;
+  const subdivide::UntangleResult none = subdivide::untangle(t, same);
+  CHECK(none.n_moves == 0);
+  CHECK(same.V == good.V);
 }

@@ -1,0 +1,30 @@
+#pragma once
+// A last, local repair of the final mesh: vertices of inverted or badly shaped quads move towards
+// the point that makes each of their quads a parallelogram, projected back onto the input surface
+// (curve vertices onto their curve, corners fixed), and a move is kept only if it raises the
+// worst scaled Jacobian of the quads around the vertex.
+
+#include "specquad/subdivide/catmull_clark.hpp"
+
+namespace specquad::subdivide {
+
+/// Scaled Jacobian of quad q: the smallest over its corners of the normalised cross product of
+/// the corner's two edges, projected on the quad's normal (cross product of its diagonals).
+/// 1 for a square, <= 0 for an inverted corner.
+double scaled_jacobian(const quadmesh::QuadMesh& m, int q);
+
+struct UntangleResult {
+  int n_moves = 0;            ///< accepted vertex moves
+  int iterations = 0;         ///< sweeps done
+  double min_before = 0.0;    ///< worst scaled Jacobian before
+  double min_after = 0.0;     ///< and after
+  int n_inverted_before = 0;  ///< quads with scaled Jacobian <= 0
+  int n_inverted_after = 0;
+};
+
+/// Sweeps (at most `max_sweeps`) over the vertices of quads whose scaled Jacobian is below
+/// `threshold`. `m` is in the coordinates of the projection target.
+UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m,
+                        double threshold = 0.3, int max_sweeps = 20);
+
+}  // namespace specquad::subdivide

@@ -1,0 +1,111 @@
+#include "specquad/subdivide/untangle.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+namespace specquad::subdivide {
+namespace {
+
+struct Incidence {
+  std::vector<std::vector<std::pair<int, int>>> quads;  ///< per vertex: (quad, corner k)
+};
+
+Incidence incidence(const quadmesh::QuadMesh& m) {
+  Incidence inc{std::vector<std::vector<std::pair<int, int>>>(m.V.rows())};
+  for (Eigen::Index q = 0; q < m.Q.rows(); ++q)
+    for (int k = 0; k < 4; ++k) inc.quads[m.Q(q, k)].emplace_back(static_cast<int>(q), k);
+  return inc;
+}
+
+double worst_around(const quadmesh::QuadMesh& m, const Incidence& inc, int v) {
+  double w = 1.0;
+  for (const auto& [q, k] : inc.quads[v]) w = std::min(w, scaled_jacobian(m, q));
+  return w;
+}
+
+/// The average over v's quads of the corner that would make each a parallelogram.
+Eigen::Vector3d parallelogram_target(const quadmesh::QuadMesh& m, const Incidence& inc, int v) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const auto& [q, k] : inc.quads[v]) {
+    const Eigen::Vector3d a = m.V.row(m.Q(q, (k + 1) % 4)), c = m.V.row(m.Q(q, (k + 2) % 4)),
+                          b = m.V.row(m.Q(q, (k + 3) % 4));
+    sum += a + b - c;
+  }
+  return sum / static_cast<double>(inc.quads[v].size());
+}
+
+/// The projection of p for vertex v (onto its curve or the surface).
+Eigen::Vector3d project(const ProjectionTarget& t, const quadmesh::QuadMesh& m, int v,
+                        const Eigen::Vector3d& p) {
+  quadmesh::QuadMesh one;
+  one.V = p.transpose();
+  one.vertex_curve = Eigen::VectorXi::Constant(1, m.vertex_curve(v));
+  project_onto_input(t, one);
+  return one.V.row(0).transpose();
+}
+
+}  // namespace
+
+double scaled_jacobian(const quadmesh::QuadMesh& m, int q) {
+  Eigen::Vector3d p[4];
+  for (int k = 0; k < 4; ++k) p[k] = m.V.row(m.Q(q, k));
+  const Eigen::Vector3d n = (p[2] - p[0]).cross(p[3] - p[1]);
+  if (n.norm() == 0) return -1.0;
+  const Eigen::Vector3d u = n.normalized();
+  double worst = 1.0;
+  for (int k = 0; k < 4; ++k) {
+    const Eigen::Vector3d a = p[(k + 1) % 4] - p[k], b = p[(k + 3) % 4] - p[k];
+    const double la = a.norm(), lb = b.norm();
+    worst = std::min(worst, la > 0 && lb > 0 ? a.cross(b).dot(u) / (la * lb) : -1.0);
+  }
+  return worst;
+}
+
+UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m, double threshold,
+                        int max_sweeps) {
+  const Incidence inc = incidence(m);
+  std::vector<char> fixed(m.V.rows(), 0);
+  for (int c : m.corners) fixed[c] = 1;
+  UntangleResult r;
+  auto stats = [&](double& worst, int& inverted) {
+    worst = 1.0, inverted = 0;
+    for (Eigen::Index q = 0; q < m.Q.rows(); ++q) {
+      const double s = scaled_jacobian(m, static_cast<int>(q));
+      worst = std::min(worst, s);
+      inverted += s <= 0;
+    }
+  };
+  stats(r.min_before, r.n_inverted_before);
+  for (r.iterations = 0; r.iterations < max_sweeps; ++r.iterations) {
+    std::vector<int> candidates;
+    for (Eigen::Index q = 0; q < m.Q.rows(); ++q)
+      if (scaled_jacobian(m, static_cast<int>(q)) < threshold)
+        for (int k = 0; k < 4; ++k)
+          if (!fixed[m.Q(q, k)]) candidates.push_back(m.Q(q, k));
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    int moved = 0;
+    for (int v : candidates) {
+      const double before = worst_around(m, inc, v);
+      const Eigen::Vector3d old = m.V.row(v);
+      // Full step, then half steps towards the target, while nothing improves.
+      const Eigen::Vector3d goal = parallelogram_target(m, inc, v);
+      for (double step = 1.0; step > 0.1; step *= 0.5) {
+        m.V.row(v) = project(target, m, v, old + step * (goal - old)).transpose();
+        if (worst_around(m, inc, v) > before + 1e-9) {
+          ++moved;
+          break;
+        }
+        m.V.row(v) = old.transpose();
+      }
+    }
+    r.n_moves += moved;
+    if (moved == 0) break;
+  }
+  stats(r.min_after, r.n_inverted_after);
+  return r;
+}
+
+}  // namespace specquad::subdivide
