@@ -8,6 +8,7 @@
 
 #include "specquad/core/errors.hpp"
 #include "specquad/core/log.hpp"
+#include "specquad/core/progress.hpp"
 #include "specquad/core/stage_main.hpp"
 #include "specquad/store/state.hpp"
 #include "specquad/vibration/enhance_vibration.hpp"
@@ -131,7 +132,10 @@ void run(const Paths& paths, const vibration::VibrationOptions& o, const std::st
   const store::StateReader qe(paths.in);
   const vibration::VibrationProblem problem = read_problem(qe);
   timer.start("optimise");
-  const vibration::VibrationResult result = vibration::enhance_vibration(problem, o);
+  ProgressMeter progress("enhance-vibration", "iteration", o.iterations);
+  vibration::VibrationOptions with_progress = o;
+  with_progress.on_iteration = [&](int it, double e) { progress.step(it, "E " + number(e)); };
+  const vibration::VibrationResult result = vibration::enhance_vibration(problem, with_progress);
 
   store::StateWriter state(paths.out, "enhance-vibration");
   state.timer() = timer;

@@ -3,6 +3,7 @@ add_library(specquad_core
   src/phase_timer.cpp
   src/peak_memory.cpp
   src/log.cpp
+  src/progress.cpp
   src/stage_main.cpp)
 target_include_directories(specquad_core PUBLIC include)
 target_link_libraries(specquad_core PUBLIC CLI11::CLI11 ${CMAKE_DL_LIBS})

@@ -246,6 +246,7 @@ VibrationResult enhance_vibration(const VibrationProblem& p, const VibrationOpti
       if (!accepted) break;
       res.history.push_back(current);
       ++res.iterations;
+      if (o.on_iteration) o.on_iteration(res.iterations, current.total);
     }
     res.factor_nnz = chol.factor_nnz();
     res.final_damping = mu_rel;

@@ -5,6 +5,7 @@
 // The terms are normalised so that omega and xi mean the same on every mesh; see the comment at
 // the top of src/enhance_vibration.cpp.
 
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -30,6 +31,9 @@ struct VibrationOptions {
   double omega = 0.1;          ///< --omega: weight of the amplitude term
   double xi = 100.0;           ///< --xi: weight of the constraint penalty
   bool refresh_frames = true;  ///< principal frames recomputed from every iterate
+  /// Called after each accepted iteration with its number (1-based) and the energy E (progress
+  /// lines in the app); may be empty.
+  std::function<void(int, double)> on_iteration;
 };
 
 /// The normalised energy and its terms (already weighted: total = e_l + e_a + penalty).
