@@ -107,8 +107,7 @@ void run(const Paths& p, const param::RelaxOptions& o, const std::string& comman
   const store::StateReader msc(p.in);
   timer.start("cell patches");
   const param::LayoutContext ctx = param::read_layout_context(msc);
-  timer.start("parameterise and relax");
-  const param::RelaxedParameterisation r = param::relax_parameterisation(ctx, o);
+  const param::RelaxedParameterisation r = param::relax_parameterisation(ctx, o, &timer);
 
   store::StateWriter state(p.out, "param-relax");
   state.timer() = timer;

@@ -1,6 +1,7 @@
 #include "specquad/param/cell_parameterisation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <string>
 
 #include <Eigen/SparseCholesky>
@@ -55,12 +56,17 @@ bool parameterise_cell(const BarycentricSubdivision& bs, const CellPatch& p,
   int n = 0;
   for (int& u : unknown)
     if (u == 0) u = n++;
+  // Local index of every corner once (the edge loop below would look each up twice).
+  std::vector<std::array<int, 3>> corner(p.triangles.size());
+  for (std::size_t t = 0; t < p.triangles.size(); ++t)
+    for (int i = 0; i < 3; ++i) corner[t][i] = index(bs.T(p.triangles[t], i));
   std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(12 * p.triangles.size());
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 2);
-  for (int s : p.triangles)
+  for (std::size_t t = 0; t < p.triangles.size(); ++t)
     for (int i = 0; i < 3; ++i) {
-      const int a = index(bs.T(s, i)), b = index(bs.T(s, (i + 1) % 3));
-      const double wi = w(s, i);
+      const int a = corner[t][i], b = corner[t][(i + 1) % 3];
+      const double wi = w(p.triangles[t], i);
       const int ua = unknown[a], ub = unknown[b];
       if (ua >= 0) {
         triplets.emplace_back(ua, ua, wi);
@@ -85,11 +91,11 @@ bool parameterise_cell(const BarycentricSubdivision& bs, const CellPatch& p,
     if (solver.info() != Eigen::Success) return false;
     x = solver.solve(rhs);
   }
-  for (int s : p.triangles)
+  for (std::size_t t = 0; t < p.triangles.size(); ++t)
     for (int i = 0; i < 3; ++i) {
-      const int k = index(bs.T(s, i));
+      const int k = corner[t][i];
       const Eigen::Vector2d q = unknown[k] >= 0 ? Eigen::Vector2d(x.row(unknown[k])) : fixed[k];
-      uv.block<1, 2>(s, 2 * i) = q.transpose();
+      uv.block<1, 2>(p.triangles[t], 2 * i) = q.transpose();
     }
   return true;
 }

@@ -9,6 +9,7 @@ namespace specquad::param {
 
 Eigen::MatrixXd harmonic_weights(const BarycentricSubdivision& bs, double min_weight) {
   Eigen::MatrixXd w(bs.n_triangles(), 3);
+#pragma omp parallel for schedule(static)
   for (int s = 0; s < bs.n_triangles(); ++s)
     for (int i = 0; i < 3; ++i) {
       // Edge i joins corners i and i+1; the angle opposite it sits at corner i+2.

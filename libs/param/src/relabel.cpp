@@ -19,6 +19,8 @@ int exit_side(const Eigen::Vector2d& p) {
 CellParameterisation relabel(const CellPatches& patches, const std::vector<int>& cell,
                              const CornerUV& uv) {
   CellParameterisation out{cell, uv};
+  // Triangles are independent.
+#pragma omp parallel for schedule(static)
   for (Eigen::Index s = 0; s < uv.rows(); ++s) {
     for (int step = 0; step < 8 && patches.cells[out.cell[s]].valid; ++step) {
       const Eigen::Vector2d centroid((out.uv(s, 0) + out.uv(s, 2) + out.uv(s, 4)) / 3.0,

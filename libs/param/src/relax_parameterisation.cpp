@@ -192,8 +192,13 @@ ParamLocator::Hit locate_node(const ParamLocator& locator, const LayoutContext& 
   return {};
 }
 
-RelaxedParameterisation relax_parameterisation(const LayoutContext& ctx, const RelaxOptions& o) {
+RelaxedParameterisation relax_parameterisation(const LayoutContext& ctx, const RelaxOptions& o,
+                                               PhaseTimer* timer) {
+  auto phase = [&](const char* name) {
+    if (timer) timer->start(name);
+  };
   RelaxedParameterisation out;
+  phase("per-cell harmonic maps");
   const Eigen::MatrixXd w = harmonic_weights(ctx.bs);
   const CornerUV initial = cell_parameterisation(ctx.bs, ctx.patches, w);
   std::vector<char> valid;
@@ -203,6 +208,7 @@ RelaxedParameterisation relax_parameterisation(const LayoutContext& ctx, const R
   out.distortion_initial = d0.per_cell;
   out.n_flipped_initial = d0.n_flipped;
 
+  phase("seamless relaxation");
   RelaxationInput in{&ctx.bs, &ctx.patches, &w, &initial, ctx.curve_edge, {}};
   for (Eigen::Index n = 0; n < ctx.node_type.size(); ++n)
     if (ctx.node_type(n) == 0 && ctx.corner[ctx.node_cell(n)])
@@ -216,6 +222,7 @@ RelaxedParameterisation relax_parameterisation(const LayoutContext& ctx, const R
     out.relaxation.energy_initial = out.relaxation.energy_final =
         dirichlet_energy(ctx.bs, w, initial);
   }
+  phase("relabel, distortion and nodes");
   out.param = relabel(ctx.patches, ctx.layout.sector_cell, out.relaxation.uv);
   const Distortion d1 = parametric_distortion(ctx.bs, out.param, valid);
   out.distortion_final = d1.per_cell;

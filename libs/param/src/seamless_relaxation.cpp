@@ -54,9 +54,11 @@ struct Gluing {
 Gluing glue(const BarycentricSubdivision& bs, const CellPatches& patches, const PointCorners& pc) {
   Gluing g{std::vector<SquareMap>(3 * bs.n_triangles()), std::vector<char>(bs.n_points(), 0)};
   std::vector<char> seen(3 * bs.n_triangles(), 0);
-  std::vector<int> queue;
   auto valid = [&](int s) { return patches.cells[patches.triangle_cell[s]].valid; };
+  // Each point's walk touches only its own corners: points are independent.
+#pragma omp parallel for schedule(dynamic, 4096)
   for (int x = 0; x < bs.n_points(); ++x) {
+    thread_local std::vector<int> queue;
     const int first = first_valid_corner(patches, pc, x);
     if (first < 0) continue;
     queue.assign(1, first);
@@ -480,6 +482,7 @@ RelaxationResult seamless_relaxation(const RelaxationInput& in) {
   r.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   r.uv = *in.initial;
+#pragma omp parallel for schedule(static)
   for (int s = 0; s < bs.n_triangles(); ++s)
     for (int i = 0; i < 3 && in.patches->cells[in.patches->triangle_cell[s]].valid; ++i)
       r.uv.block<1, 2>(s, 2 * i) =

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "specquad/core/phase_timer.hpp"
 #include "specquad/param/param_locator.hpp"
 #include "specquad/param/seamless_relaxation.hpp"
 #include "specquad/store/state.hpp"
@@ -62,8 +63,9 @@ struct RelaxOptions {
   bool relax = true;
 };
 
-/// Runs both steps on the context.
-RelaxedParameterisation relax_parameterisation(const LayoutContext& ctx, const RelaxOptions& o);
+/// Runs both steps on the context; `timer` (may be null) gets one phase per step.
+RelaxedParameterisation relax_parameterisation(const LayoutContext& ctx, const RelaxOptions& o,
+                                               PhaseTimer* timer = nullptr);
 
 /// Mean distance between the two nodes of an arc (normalised units).
 double mean_arc_chord(const LayoutContext& ctx);
