@@ -19,10 +19,24 @@ Incidence incidence(const quadmesh::QuadMesh& m) {
   return inc;
 }
 
-double worst_around(const quadmesh::QuadMesh& m, const Incidence& inc, int v) {
-  double w = 1.0;
-  for (const auto& [q, k] : inc.quads[v]) w = std::min(w, scaled_jacobian(m, q));
-  return w;
+/// How good the quads around v are: fewer inverted (scaled Jacobian <= 0) first, then the worst
+/// scaled Jacobian.
+struct Local {
+  int inverted = 0;
+  double worst = 1.0;
+  bool better_than(const Local& o) const {
+    return inverted < o.inverted || (inverted == o.inverted && worst > o.worst + 1e-9);
+  }
+};
+
+Local around(const quadmesh::QuadMesh& m, const Incidence& inc, int v) {
+  Local l;
+  for (const auto& [q, k] : inc.quads[v]) {
+    const double s = scaled_jacobian(m, q);
+    l.worst = std::min(l.worst, s);
+    l.inverted += s <= 0;
+  }
+  return l;
 }
 
 /// The average over v's quads of the corner that would make each a parallelogram.
@@ -34,6 +48,14 @@ Eigen::Vector3d parallelogram_target(const quadmesh::QuadMesh& m, const Incidenc
     sum += a + b - c;
   }
   return sum / static_cast<double>(inc.quads[v].size());
+}
+
+/// The average of v's neighbours along its quads' edges (each edge counted once per quad side).
+Eigen::Vector3d neighbour_average(const quadmesh::QuadMesh& m, const Incidence& inc, int v) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const auto& [q, k] : inc.quads[v])
+    sum += m.V.row(m.Q(q, (k + 1) % 4)).transpose() + m.V.row(m.Q(q, (k + 3) % 4)).transpose();
+  return sum / static_cast<double>(2 * inc.quads[v].size());
 }
 
 /// The projection of p for vertex v (onto its curve or the surface).
@@ -88,18 +110,21 @@ UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m, d
     candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
     int moved = 0;
     for (int v : candidates) {
-      const double before = worst_around(m, inc, v);
       const Eigen::Vector3d old = m.V.row(v);
-      // Full step, then half steps towards the target, while nothing improves.
-      const Eigen::Vector3d goal = parallelogram_target(m, inc, v);
-      for (double step = 1.0; step > 0.1; step *= 0.5) {
-        m.V.row(v) = project(target, m, v, old + step * (goal - old)).transpose();
-        if (worst_around(m, inc, v) > before + 1e-9) {
-          ++moved;
-          break;
+      // Two goals (the parallelogram point, the neighbours' average), a full step and half
+      // steps towards each; the best improvement wins.
+      Eigen::Vector3d best = old;
+      Local best_local = around(m, inc, v);
+      for (const Eigen::Vector3d& goal :
+           {parallelogram_target(m, inc, v), neighbour_average(m, inc, v)})
+        for (double step = 1.0; step > 0.1; step *= 0.5) {
+          const Eigen::Vector3d p = project(target, m, v, old + step * (goal - old));
+          m.V.row(v) = p.transpose();
+          const Local l = around(m, inc, v);
+          if (l.better_than(best_local)) best_local = l, best = p;
         }
-        m.V.row(v) = old.transpose();
-      }
+      m.V.row(v) = best.transpose();
+      moved += best != old;
     }
     r.n_moves += moved;
     if (moved == 0) break;

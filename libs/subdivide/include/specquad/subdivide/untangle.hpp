@@ -1,8 +1,9 @@
 #pragma once
 // A last, local repair of the final mesh: vertices of inverted or badly shaped quads move towards
 // the point that makes each of their quads a parallelogram, projected back onto the input surface
-// (curve vertices onto their curve, corners fixed), and a move is kept only if it raises the
-// worst scaled Jacobian of the quads around the vertex.
+// (curve vertices onto their curve, corners fixed), or towards the average of its neighbours,
+// and a move is kept only if it improves the quads around the vertex: fewer inverted ones, or as
+// many and a better worst scaled Jacobian.
 
 #include "specquad/subdivide/catmull_clark.hpp"
 
