@@ -120,3 +120,17 @@ def case_same_bytes_twice():
     for name in ("quad.obj", "quad.msh", "quad.inp"):
         expect((out / "quad" / name).read_bytes() == (out / "quad2" / name).read_bytes(),
                f"subdivide {name} differs on a rerun")
+
+
+def case_wrong_states_are_refused():
+    """param-relax and subdivide refuse a state of the wrong stage: exit 2, one line, no output."""
+    out = harness.OUT / "square-wrong"
+    run("prep-features", "--mesh", harness.example("square"), "--out", out / "prep")
+    for exe, args in (("param-relax", ["--in", out / "prep"]),
+                      ("subdivide", ["--in", out / "prep"]),
+                      ("param-relax", ["--in", out / "missing"])):
+        r = run(exe, *args, "--out", out / "result", check=False)
+        expect_equal(r.code, 2, f"{exe} {args}: exit status ({r.stderr.strip()})")
+        lines = [l for l in r.stderr.splitlines() if "error" in l]
+        expect_equal(len(lines), 1, f"{exe}: error lines {r.stderr!r}")
+        expect(not (out / "result").exists(), f"{exe}: wrote an output for a bad input")

@@ -469,16 +469,19 @@ RelaxationResult seamless_relaxation(const RelaxationInput& in) {
 
   RelaxationResult r;
   const auto t0 = std::chrono::steady_clock::now();
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
-  // AMD alone: on these 2D mesh systems METIS costs more to compute than it saves.
-  solver.cholmod().nmethods = 1;
-  solver.cholmod().method[0].ordering = CHOLMOD_AMD;
-  solver.compute(sys.H);
-  if (solver.info() != Eigen::Success)
-    throw SolverError("param-relax: the relaxation system (" + std::to_string(sys.H.rows()) +
-                      " unknowns) is not positive definite; check the layout for cells with "
-                      "self-adjacent sides");
-  const Eigen::VectorXd q = solver.solve(sys.g);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(sys.H.rows());
+  if (sys.H.rows() > 0) {  // none when every cell is left out
+    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver;
+    // AMD alone: on these 2D mesh systems METIS costs more to compute than it saves.
+    solver.cholmod().nmethods = 1;
+    solver.cholmod().method[0].ordering = CHOLMOD_AMD;
+    solver.compute(sys.H);
+    if (solver.info() != Eigen::Success)
+      throw SolverError("param-relax: the relaxation system (" + std::to_string(sys.H.rows()) +
+                        " unknowns) is not positive definite; check the layout for cells with "
+                        "self-adjacent sides");
+    q = solver.solve(sys.g);
+  }
   r.solve_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   r.uv = *in.initial;
