@@ -1,6 +1,7 @@
 #include "specquad/subdivide/untangle.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -55,6 +56,33 @@ Eigen::Vector3d neighbour_average(const quadmesh::QuadMesh& m, const Incidence& 
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (const auto& [q, k] : inc.quads[v])
     sum += m.V.row(m.Q(q, (k + 1) % 4)).transpose() + m.V.row(m.Q(q, (k + 3) % 4)).transpose();
+  return sum / static_cast<double>(2 * inc.quads[v].size());
+}
+
+/// The mean of v's quads' normals (diagonal cross products), unit length (or z if they cancel).
+Eigen::Vector3d average_normal(const quadmesh::QuadMesh& m, const Incidence& inc, int v) {
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  for (const auto& [q, k] : inc.quads[v]) {
+    const Eigen::Vector3d a = m.V.row(m.Q(q, 0)), b = m.V.row(m.Q(q, 1)), c = m.V.row(m.Q(q, 2)),
+                          d = m.V.row(m.Q(q, 3));
+    n += (c - a).cross(d - b);
+  }
+  return n.norm() > 0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
+}
+
+/// A unit vector perpendicular to n.
+Eigen::Vector3d any_perpendicular(const Eigen::Vector3d& n) {
+  const Eigen::Vector3d axis =
+      std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  return n.cross(axis).normalized();
+}
+
+/// Mean length of the quad edges at v.
+double mean_edge_length(const quadmesh::QuadMesh& m, const Incidence& inc, int v) {
+  double sum = 0.0;
+  for (const auto& [q, k] : inc.quads[v])
+    sum += (m.V.row(m.Q(q, (k + 1) % 4)) - m.V.row(v)).norm() +
+           (m.V.row(m.Q(q, (k + 3) % 4)) - m.V.row(v)).norm();
   return sum / static_cast<double>(2 * inc.quads[v].size());
 }
 
@@ -123,6 +151,21 @@ UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m, d
           const Local l = around(m, inc, v);
           if (l.better_than(best_local)) best_local = l, best = p;
         }
+      // Still inverted around v: a small pattern search in the plane of its quads.
+      if (best_local.inverted > 0) {
+        const Eigen::Vector3d n = average_normal(m, inc, v);
+        const Eigen::Vector3d t1 = any_perpendicular(n), t2 = n.cross(t1);
+        const double h = mean_edge_length(m, inc, v);
+        for (double r : {0.5, 0.25, 0.125})
+          for (int k = 0; k < 8; ++k) {
+            const double a = k * 0.785398163397448;
+            const Eigen::Vector3d p =
+                project(target, m, v, old + r * h * (std::cos(a) * t1 + std::sin(a) * t2));
+            m.V.row(v) = p.transpose();
+            const Local l = around(m, inc, v);
+            if (l.better_than(best_local)) best_local = l, best = p;
+          }
+      }
       m.V.row(v) = best.transpose();
       moved += best != old;
     }

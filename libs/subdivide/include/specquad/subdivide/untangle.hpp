@@ -1,9 +1,10 @@
 #pragma once
 // A last, local repair of the final mesh: vertices of inverted or badly shaped quads move towards
 // the point that makes each of their quads a parallelogram, projected back onto the input surface
-// (curve vertices onto their curve, corners fixed), or towards the average of its neighbours,
-// and a move is kept only if it improves the quads around the vertex: fewer inverted ones, or as
-// many and a better worst scaled Jacobian.
+// (curve vertices onto their curve, corners fixed), or towards the average of its neighbours, or
+// (while a quad around it is inverted) by a small pattern search in the plane of its quads; a
+// move is kept only if it improves the quads around the vertex: fewer inverted ones, or as many
+// and a better worst scaled Jacobian.
 
 #include "specquad/subdivide/catmull_clark.hpp"
 
