@@ -80,4 +80,16 @@ Eigen::Vector3d BarycentricSubdivision::face_coordinates(int s, const Eigen::Vec
   return w(0) * corner[0] + w(1) * corner[1] + w(2) * corner[2];
 }
 
+PointCorners point_corners(const BarycentricSubdivision& bs) {
+  PointCorners pc{std::vector<int>(bs.n_points() + 1, 0), {}};
+  for (int s = 0; s < bs.n_triangles(); ++s)
+    for (int i = 0; i < 3; ++i) ++pc.offsets[bs.T(s, i) + 1];
+  for (int x = 0; x < bs.n_points(); ++x) pc.offsets[x + 1] += pc.offsets[x];
+  pc.corners.resize(pc.offsets.back());
+  std::vector<int> fill(pc.offsets.begin(), pc.offsets.end() - 1);
+  for (int s = 0; s < bs.n_triangles(); ++s)
+    for (int i = 0; i < 3; ++i) pc.corners[fill[bs.T(s, i)]++] = 3 * s + i;
+  return pc;
+}
+
 }  // namespace specquad::param

@@ -5,30 +5,12 @@
 namespace specquad::param {
 namespace {
 
-/// Small triangles at each subdivision point, CSR.
-struct PointTriangles {
-  std::vector<int> offsets, triangles;
-  template <class F>
-  void for_each(int x, F&& f) const {
-    for (int i = offsets[x]; i < offsets[x + 1]; ++i) f(triangles[i]);
-  }
-};
-
-PointTriangles point_triangles(const BarycentricSubdivision& bs) {
-  PointTriangles pt{std::vector<int>(bs.n_points() + 1, 0), {}};
-  for (int s = 0; s < bs.n_triangles(); ++s)
-    for (int i = 0; i < 3; ++i) ++pt.offsets[bs.T(s, i) + 1];
-  for (int x = 0; x < bs.n_points(); ++x) pt.offsets[x + 1] += pt.offsets[x];
-  pt.triangles.resize(pt.offsets.back());
-  std::vector<int> fill(pt.offsets.begin(), pt.offsets.end() - 1);
-  for (int s = 0; s < bs.n_triangles(); ++s)
-    for (int i = 0; i < 3; ++i) pt.triangles[fill[bs.T(s, i)]++] = s;
-  return pt;
-}
-
-bool touches(const PointTriangles& pt, const std::vector<int>& cell, int x, int c) {
+bool touches(const PointCorners& pt, const std::vector<int>& cell, int x, int c) {
   bool found = false;
-  pt.for_each(x, [&](int s) { found = found || cell[s] == c; });
+  pt.for_each(x, [&](int corner) {
+    const int s = corner / 3;
+    found = found || cell[s] == c;
+  });
   return found;
 }
 
@@ -47,25 +29,28 @@ std::vector<int> common_tail(const std::vector<int>& a, const std::vector<int>& 
 
 /// The donor's small triangles along its side of the tail: all of them at the tail's points
 /// before its end, and at the end (the node) the one on the tail's last edge.
-std::vector<int> strip_of(const BarycentricSubdivision& bs, const PointTriangles& pt,
+std::vector<int> strip_of(const BarycentricSubdivision& bs, const PointCorners& pt,
                           const std::vector<int>& tail, int donor, const std::vector<int>& cell) {
   std::vector<int> strip;
   for (std::size_t i = 0; i + 1 < tail.size(); ++i)
-    pt.for_each(tail[i], [&](int s) {
+    pt.for_each(tail[i], [&](int corner) {
+      const int s = corner / 3;
       if (cell[s] == donor) strip.push_back(s);
     });
   const int last = tail.back(), before = tail[tail.size() - 2];
-  pt.for_each(last, [&](int s) {
+  pt.for_each(last, [&](int corner) {
+    const int s = corner / 3;
     if (cell[s] == donor && has_corner(bs, s, before)) strip.push_back(s);
   });
   return strip;
 }
 
 /// Small triangles of `donor` at x that are not in `strip`.
-int kept_at(const PointTriangles& pt, const std::vector<int>& cell, int x, int donor,
+int kept_at(const PointCorners& pt, const std::vector<int>& cell, int x, int donor,
             const std::vector<int>& strip) {
   int kept = 0;
-  pt.for_each(x, [&](int s) {
+  pt.for_each(x, [&](int corner) {
+    const int s = corner / 3;
     kept += cell[s] == donor && std::find(strip.begin(), strip.end(), s) == strip.end();
   });
   return kept;
@@ -74,10 +59,11 @@ int kept_at(const PointTriangles& pt, const std::vector<int>& cell, int x, int d
 /// The cells next to c at its merge point w across an arc that is not a boundary or feature
 /// curve: the cells along the tail on c's side (a strip from across a curve would put the
 /// curve inside c).
-std::vector<int> donors(const BarycentricSubdivision& bs, const PointTriangles& pt, int w, int c,
+std::vector<int> donors(const BarycentricSubdivision& bs, const PointCorners& pt, int w, int c,
                         const std::vector<char>& curve_edge, const std::vector<int>& cell) {
   std::vector<int> out;
-  pt.for_each(w, [&](int s) {
+  pt.for_each(w, [&](int corner) {
+    const int s = corner / 3;
     if (cell[s] != c) return;
     for (int i = 0; i < 3; ++i) {
       if (bs.T(s, i) != w) continue;
@@ -94,7 +80,7 @@ std::vector<int> donors(const BarycentricSubdivision& bs, const PointTriangles& 
 
 /// Gives cell c the small triangles along one side of the tail, taken from whichever cell on
 /// either side of it keeps most of its own triangles at the node.
-bool unzip(const BarycentricSubdivision& bs, const PointTriangles& pt, const std::vector<int>& tail,
+bool unzip(const BarycentricSubdivision& bs, const PointCorners& pt, const std::vector<int>& tail,
            int c, const std::vector<char>& curve_edge, std::vector<int>& cell) {
   if (tail.size() < 2) return false;
   const std::vector<int> candidates = donors(bs, pt, tail.front(), c, curve_edge, cell);
@@ -133,7 +119,7 @@ std::vector<std::vector<int>> arc_paths(const mesh::EdgeTopology& topo, int n_ve
 UnzipResult unzip_merged_arcs(const BarycentricSubdivision& bs, const Eigen::MatrixXi& cell_arcs,
                               const std::vector<std::vector<int>>& paths,
                               const std::vector<char>& curve_edge, QuadLayout& layout) {
-  const PointTriangles pt = point_triangles(bs);
+  const PointCorners pt = point_corners(bs);
   UnzipResult r;
   layout.corner_point.resize(layout.cell_nodes.rows(), 4);
   for (Eigen::Index c = 0; c < layout.cell_nodes.rows(); ++c)

@@ -19,23 +19,6 @@ namespace {
 
 constexpr double kUnset = std::numeric_limits<double>::quiet_NaN();
 
-/// Corners (3 s + i) at each subdivision point, CSR.
-struct PointCorners {
-  std::vector<int> offsets, corners;
-};
-
-PointCorners point_corners(const BarycentricSubdivision& bs) {
-  PointCorners pc{std::vector<int>(bs.n_points() + 1, 0), {}};
-  for (int s = 0; s < bs.n_triangles(); ++s)
-    for (int i = 0; i < 3; ++i) ++pc.offsets[bs.T(s, i) + 1];
-  for (int x = 0; x < bs.n_points(); ++x) pc.offsets[x + 1] += pc.offsets[x];
-  pc.corners.resize(pc.offsets.back());
-  std::vector<int> fill(pc.offsets.begin(), pc.offsets.end() - 1);
-  for (int s = 0; s < bs.n_triangles(); ++s)
-    for (int i = 0; i < 3; ++i) pc.corners[fill[bs.T(s, i)]++] = 3 * s + i;
-  return pc;
-}
-
 /// The first corner at x that lies in a valid cell, -1 if none.
 int first_valid_corner(const CellPatches& patches, const PointCorners& pc, int x) {
   for (int i = pc.offsets[x]; i < pc.offsets[x + 1]; ++i)

@@ -3,6 +3,8 @@
 // triangle t is split into six small triangles around its barycentre. The cells of the complex
 // are unions of small triangles and its arcs run along their edges (extract-msc's sector_cell).
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "specquad/mesh/edge_topology.hpp"
@@ -32,6 +34,17 @@ struct BarycentricSubdivision {
   /// small triangle s's corners.
   Eigen::Vector3d face_coordinates(int s, const Eigen::Vector3d& w) const;
 };
+
+/// The corners (3 s + i: corner i of small triangle s) at each subdivision point, CSR.
+struct PointCorners {
+  std::vector<int> offsets, corners;
+  /// Calls f(corner) for every corner at point x, in increasing order.
+  template <class F>
+  void for_each(int x, F&& f) const {
+    for (int i = offsets[x]; i < offsets[x + 1]; ++i) f(corners[i]);
+  }
+};
+PointCorners point_corners(const BarycentricSubdivision& bs);
 
 /// Builds the subdivision of (V #V x 3, F #F x 3) with its edge topology.
 BarycentricSubdivision barycentric_subdivision(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
