@@ -63,11 +63,7 @@ void run(const Paths& p, const operators::OperatorOptions& o, const std::string&
   const double lambda = prep.metrics().at("lambda").get<double>();
   const operators::Operators ops = operators::build_operators(in, o, &timer);
 
-  store::StateWriter state(p.out, "build-operators");
-  state.timer() = timer;
-  state.timer().start("write state");
-  state.set_command(command);
-  state.parameters() = operators::parameters_json(o);
+  store::StateWriter state(p.out, "build-operators", timer, command, operators::parameters_json(o));
   state.add_input_state("prep", prep);
   operators::write_ops_state(ops, in, lambda, state);
   state.timer().stop();

@@ -137,11 +137,8 @@ void run(const Paths& paths, const vibration::VibrationOptions& o, const std::st
   with_progress.on_iteration = [&](int it, double e) { progress.step(it, "E " + number(e)); };
   const vibration::VibrationResult result = vibration::enhance_vibration(problem, with_progress);
 
-  store::StateWriter state(paths.out, "enhance-vibration");
-  state.timer() = timer;
-  state.timer().start("write state");
-  state.set_command(command);
-  state.parameters() = store::Json{{"iters", o.iterations}, {"omega", o.omega}, {"xi", o.xi}};
+  store::StateWriter state(paths.out, "enhance-vibration", timer, command,
+                           store::Json{{"iters", o.iterations}, {"omega", o.omega}, {"xi", o.xi}});
   state.add_input_state("qe", qe);
   state.write_array("f", store::matrix_to_npy<double>(result.f));
   state.write_array("amplitude_ratio", store::matrix_to_npy<double>(result.ratio));

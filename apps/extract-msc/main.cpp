@@ -39,11 +39,8 @@ void run(const Paths& p, const msc::MscOptions& o, const std::string& command) {
   timer.start("morse-smale complex");
   const msc::MorseSmaleComplex complex = msc::morse_smale_complex(in.complex, in.f, o);
 
-  store::StateWriter state(p.out, "extract-msc");
-  state.timer() = timer;
-  state.timer().start("write state");
-  state.set_command(command);
-  state.parameters() = store::Json{{"persistence", o.persistence}, {"repair", o.repair}};
+  store::StateWriter state(p.out, "extract-msc", timer, command,
+                           store::Json{{"persistence", o.persistence}, {"repair", o.repair}});
   state.add_input_state("qe", qe);
   msc::write_msc_state(in, complex, state);
   state.timer().stop();

@@ -109,11 +109,7 @@ void run(const Paths& p, const param::RelaxOptions& o, const std::string& comman
   const param::LayoutContext ctx = param::read_layout_context(msc);
   const param::RelaxedParameterisation r = param::relax_parameterisation(ctx, o, &timer);
 
-  store::StateWriter state(p.out, "param-relax");
-  state.timer() = timer;
-  state.timer().start("write state");
-  state.set_command(command);
-  state.parameters() = store::Json{{"relax", o.relax}};
+  store::StateWriter state(p.out, "param-relax", timer, command, store::Json{{"relax", o.relax}});
   state.add_input_state("msc", msc);
   write_arrays(ctx, r, state);
   fill_metrics(ctx, r, o.relax, state.metrics());

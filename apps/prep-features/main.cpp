@@ -74,11 +74,8 @@ void run(const Paths& p, const prep::PrepOptions& o, const std::string& command)
   prep::PreparedSurface s = prep::prepare_surface(soup, p.mesh, user_edges, o, &timer);
   for (const auto& w : s.clean_report.warnings) log_warning(p.mesh + ": " + w);
 
-  store::StateWriter state(p.out, "prep-features");
-  state.timer() = timer;
-  state.timer().start("write state");
-  state.set_command(command);
-  state.parameters() = prep::parameters_json(o, p.mesh, p.features);
+  store::StateWriter state(p.out, "prep-features", timer, command,
+                           prep::parameters_json(o, p.mesh, p.features));
   state.add_input_file("mesh", p.mesh);
   if (!p.features.empty()) state.add_input_file("features", p.features);
   const features::DensitySpec spec = features::parse_density_spec(o.density);

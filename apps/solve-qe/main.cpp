@@ -84,11 +84,7 @@ void run(const Paths& p, const Flags& f, qe::QeOptions o, const std::string& com
   timer.start("solve");
   const qe::QeResult result = qe::solve_quasi_eigenfunction(problem, o);
 
-  store::StateWriter state(p.out, "solve-qe");
-  state.timer() = timer;
-  state.timer().start("write state");
-  state.set_command(command);
-  state.parameters() = qe::parameters_json(o, f.lambda);
+  store::StateWriter state(p.out, "solve-qe", timer, command, qe::parameters_json(o, f.lambda));
   state.add_input_state("ops", ops);
   qe::write_qe_state(result, problem, ops, state);
   state.timer().stop();

@@ -93,11 +93,9 @@ void run(const Options& o, const std::string& command) {
   }
   subdivide::to_input_coordinates(ctx.to_input, m);
 
-  store::StateWriter state(o.out, "subdivide");
-  state.timer() = timer;
-  state.timer().start("write state");
-  state.set_command(command);
-  state.parameters() = store::Json{{"resample", n}, {"levels", o.levels}, {"untangle", o.untangle}};
+  store::StateWriter state(
+      o.out, "subdivide", timer, command,
+      store::Json{{"resample", n}, {"levels", o.levels}, {"untangle", o.untangle}});
   state.add_input_state("param", param_state);
   write_outputs(m, state);
   if (o.levels == 0) {

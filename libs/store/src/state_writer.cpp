@@ -149,6 +149,15 @@ void check_plain_name(const std::string& what, const std::string& name) {
 
 }  // namespace
 
+StateWriter::StateWriter(std::filesystem::path out_dir, std::string stage, const PhaseTimer& timer,
+                         std::string command, Json parameters)
+    : StateWriter(std::move(out_dir), std::move(stage)) {
+  timer_ = timer;
+  timer_.start("write state");
+  command_ = std::move(command);
+  parameters_ = std::move(parameters);
+}
+
 StateWriter::StateWriter(std::filesystem::path out_dir, std::string stage)
     : out_dir_(strip_trailing_separator(std::move(out_dir))),
       stage_(std::move(stage)),

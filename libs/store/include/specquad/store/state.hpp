@@ -36,6 +36,10 @@ class StateWriter {
   /// `stage` is the executable's name ("prep-features"); `out_dir` the final state directory.
   /// Throws IoError if the temporary directory cannot be created.
   StateWriter(std::filesystem::path out_dir, std::string stage);
+  /// The same for a stage's run: takes over the stage's `timer` (its phases so far) and starts
+  /// its "write state" phase, and records the command line and the parameters (after defaults).
+  StateWriter(std::filesystem::path out_dir, std::string stage, const PhaseTimer& timer,
+              std::string command, Json parameters);
   ~StateWriter();
   StateWriter(const StateWriter&) = delete;
   StateWriter& operator=(const StateWriter&) = delete;
