@@ -18,27 +18,85 @@ struct VertexStencil {
   bool enlarged = false;
 };
 
+/// `chart` cut to its first `keep` vertices after sorting those beyond the first `head` by
+/// distance from the centre (ties by vertex index, so the result is deterministic).
+LocalChart nearest_points(const LocalChart& chart, std::size_t head, std::size_t keep) {
+  std::vector<std::size_t> order(chart.vertices.size());
+  for (std::size_t j = 0; j < order.size(); ++j) order[j] = j;
+  std::sort(order.begin() + static_cast<std::ptrdiff_t>(head), order.end(),
+            [&](std::size_t a, std::size_t b) {
+              const double da = chart.uv[a].squaredNorm(), db = chart.uv[b].squaredNorm();
+              return da != db ? da < db : chart.vertices[a] < chart.vertices[b];
+            });
+  LocalChart out;
+  out.rings = chart.rings;
+  out.angle_scale = chart.angle_scale;
+  for (std::size_t j = 0; j < std::min(keep, order.size()); ++j) {
+    out.vertices.push_back(chart.vertices[order[j]]);
+    out.uv.push_back(chart.uv[order[j]]);
+  }
+  return out;
+}
+
+/// An interior vertex whose one-ring does not give a well-conditioned quadratic (valence below
+/// 5, or nearly collinear neighbours): the one-ring plus the nearest second-ring points, added one
+/// at a time from `min_points` on until the fit is well conditioned. A compact stencil instead of
+/// the whole second ring keeps J^T J of the vibration enhancement (whose amplitude rows span these
+/// stencils) about as sparse as (L - lambda I)^2. Returns false if even the whole second ring fails.
+bool compact_interior_fit(const ChartMesh& mesh, int v, const VertexRole& role,
+                          const StencilOptions& o, LocalChart& chart, QuadraticFit& fit) {
+  const LocalChart two = local_chart(mesh, v, 2, role.scaling);
+  const std::size_t head = 1 + (*mesh.fans)[v].ring.size();
+  for (std::size_t keep = std::max<std::size_t>(head, o.compact_fit_points);
+       keep <= two.vertices.size(); ++keep) {
+    LocalChart candidate = nearest_points(two, head, keep);
+    QuadraticFit f = fit_polynomial(candidate, 2);
+    if (f.condition <= o.max_condition) {
+      chart = std::move(candidate);
+      fit = std::move(f);
+      return true;
+    }
+  }
+  return false;
+}
+
 /// The smallest neighbourhood (starting at the vertex's role's depth) whose fit is well
 /// conditioned: one ring for interior vertices with at least 5 neighbours, two rings on curves
-/// (the paper's "diameter-2" neighbourhoods), more where the fit is ill-conditioned.
+/// (the paper's "diameter-2" neighbourhoods), more where the fit is ill-conditioned. An interior
+/// vertex whose one-ring is not enough first tries the nearest second-ring points only.
 VertexStencil fit_vertex(const ChartMesh& mesh, int v, const VertexRole& role,
                          const StencilOptions& o) {
   const int ring_points = static_cast<int>((*mesh.fans)[v].ring.size());
   const int degree = role.on_curve ? o.curve_fit_degree : 2;
   const int min_points = degree > 2 ? o.curve_fit_points : 0;
   const int max_rings = degree > 2 ? o.max_rings + 2 : o.max_rings;
-  int rings = (role.on_curve || ring_points < 5) ? 2 : 1;
+  int rings = role.on_curve ? 2 : 1;
   VertexStencil out;
-  out.enlarged = !role.on_curve && rings > 1;
-  out.chart = local_chart(mesh, v, rings, role.scaling);
-  while (static_cast<int>(out.chart.vertices.size()) < min_points && rings < max_rings)
-    out.chart = local_chart(mesh, v, ++rings, role.scaling);
-  QuadraticFit fit = fit_polynomial(out.chart, degree);
-  while (!(fit.condition <= o.max_condition) && rings < max_rings) {
-    ++rings;
-    out.enlarged = true;
+  QuadraticFit fit;
+  bool done = false;
+  if (!role.on_curve) {
+    if (ring_points >= 5) {
+      out.chart = local_chart(mesh, v, 1, role.scaling);
+      fit = fit_polynomial(out.chart, 2);
+      done = fit.condition <= o.max_condition;
+    }
+    if (!done) {
+      out.enlarged = true;
+      rings = 2;
+      done = compact_interior_fit(mesh, v, role, o, out.chart, fit);
+    }
+  }
+  if (!done) {
     out.chart = local_chart(mesh, v, rings, role.scaling);
+    while (static_cast<int>(out.chart.vertices.size()) < min_points && rings < max_rings)
+      out.chart = local_chart(mesh, v, ++rings, role.scaling);
     fit = fit_polynomial(out.chart, degree);
+    while (!(fit.condition <= o.max_condition) && rings < max_rings) {
+      ++rings;
+      out.enlarged = true;
+      out.chart = local_chart(mesh, v, rings, role.scaling);
+      fit = fit_polynomial(out.chart, degree);
+    }
   }
   if (!std::isfinite(fit.condition))
     throw SolverError("derivative stencil at vertex " + std::to_string(v) + ": " +

@@ -112,3 +112,66 @@ TEST_CASE("duplicate constraint rows are detected and dropped") {
   CHECK(std::count(keep.begin(), keep.end(), 1) == 1);
   CHECK(std::count(keep.begin(), keep.end(), 3) == 1);
 }
+
+TEST_CASE("valence-4 vertices get compact stencils that stay exact for quadratics") {
+  // A 6 x 6 grid of squares on [-1,1]^2, each split into four triangles by its centre: the centres
+  // have valence 4 (a one-ring too small for a quadratic), the grid vertices valence 8.
+  const int n = 6;
+  const double h = 2.0 / n;
+  operators::OperatorInput in;
+  in.V.resize((n + 1) * (n + 1) + n * n, 3);
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) in.V.row(j * (n + 1) + i) << -1 + i * h, -1 + j * h, 0;
+  in.F.resize(4 * n * n, 3);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int c = (n + 1) * (n + 1) + j * n + i;
+      in.V.row(c) << -1 + (i + 0.5) * h, -1 + (j + 0.5) * h, 0;
+      const int a = j * (n + 1) + i, b = a + 1, d = a + n + 1, e = d + 1;
+      const int q = 4 * (j * n + i);
+      in.F.row(q) << a, b, c;
+      in.F.row(q + 1) << b, e, c;
+      in.F.row(q + 2) << e, d, c;
+      in.F.row(q + 3) << d, a, c;
+    }
+  in.r = Eigen::VectorXd::Ones(in.V.rows());
+  std::vector<std::pair<int, int>> edges;
+  for (int i = 0; i < n; ++i) {
+    edges.push_back({i, i + 1});                                // y = -1
+    edges.push_back({n * (n + 1) + i, n * (n + 1) + i + 1});    // y = 1
+    edges.push_back({i * (n + 1), (i + 1) * (n + 1)});          // x = -1
+    edges.push_back({i * (n + 1) + n, (i + 1) * (n + 1) + n});  // x = 1
+  }
+  in.curves.curve_edges.resize(static_cast<int>(edges.size()), 2);
+  for (std::size_t k = 0; k < edges.size(); ++k)
+    in.curves.curve_edges.row(static_cast<int>(k)) << edges[k].first, edges[k].second;
+  in.curves.corners = {0, n, n * (n + 1), n * (n + 1) + n};
+  const auto ops = operators::build_operators(in, {});
+  const Quadratic q;
+  Eigen::VectorXd f(in.V.rows());
+  for (int v = 0; v < f.size(); ++v) f(v) = q(in.V(v, 0), in.V(v, 1));
+  const Eigen::VectorXd fuu = ops.stencils.Duu * f, fuv = ops.stencils.Duv * f,
+                        fvv = ops.stencils.Dvv * f, fu = ops.stencils.Du * f;
+  int checked = 0;
+  for (int j = 1; j < n - 1; ++j)
+    for (int i = 1; i < n - 1; ++i) {
+      const int c = (n + 1) * (n + 1) + j * n + i;
+      Eigen::Matrix2d R;
+      R.col(0) = ops.frames.row(c).segment<2>(0).transpose();
+      R.col(1) = ops.frames.row(c).segment<2>(3).transpose();
+      const Eigen::Matrix2d H = R.transpose() * q.hessian() * R;
+      const Eigen::Vector2d grad = R.transpose() * q.gradient(in.V(c, 0), in.V(c, 1));
+      INFO("centre vertex " << c);
+      CHECK(std::abs(fu(c) - grad(0)) < 1e-10);
+      CHECK(std::abs(fuu(c) - H(0, 0)) < 1e-9);
+      CHECK(std::abs(fuv(c) - H(0, 1)) < 1e-9);
+      CHECK(std::abs(fvv(c) - H(1, 1)) < 1e-9);
+      // The whole second ring has 25 points (8 centres, 12 grid vertices round the 4 corners and
+      // the vertex itself); the compact stencil keeps the 8 nearest.
+      const auto row_nnz = ops.stencils.Duu.outerIndexPtr()[c + 1] - ops.stencils.Duu.outerIndexPtr()[c];
+      CHECK(row_nnz == 8);
+      ++checked;
+    }
+  CHECK(checked == (n - 2) * (n - 2));
+  CHECK(ops.stencils.n_enlarged >= n * n);
+}

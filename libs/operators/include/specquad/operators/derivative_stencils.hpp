@@ -2,6 +2,7 @@
 // First and second derivatives at each vertex as sparse linear combinations of vertex values,
 // from least-squares quadratic fits on the vertex's local chart (paper eq. 9).
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -43,6 +44,9 @@ struct StencilOptions {
   int curve_fit_degree = 4;
   /// A curve vertex's neighbourhood grows until it has this many points (for degree > 2).
   int curve_fit_points = 40;
+  /// An interior vertex whose one-ring fit is not well conditioned takes at least this many
+  /// points (itself, its one-ring, the nearest second-ring points), more until it is.
+  std::size_t compact_fit_points = 8;
 };
 
 /// Stencils of every vertex, in that vertex's chart frame (rows = vertices).
