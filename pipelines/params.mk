@@ -34,6 +34,8 @@ PERSISTENCE ?= 0.01
 VIB_ITERS ?= 10
 VIB_OMEGA ?= 0.1
 VIB_XI ?= 100
+# VIB_STEP_TOL=0 factorises J^T J at every Gauss-Newton step (exact steps, slower)
+VIB_STEP_TOL ?= 0.1
 # param-relax: RELAX=0 keeps the independent per-cell maps
 RELAX ?= 1
 # subdivide: SUBDIV=K Catmull-Clark levels (4^K quads per cell); RESAMPLE=N an N x N grid per cell
@@ -52,7 +54,7 @@ PREP_ARGS := --mesh $(INPUT) $(WAVE_ARGS) --density $(DENSITY) --feature-angle $
 OPS_ARGS := --max-stencil-condition $(STENCIL_CONDITION) --dependence-tolerance $(DEPENDENCE_TOL)
 QE_ARGS := --solver $(SOLVER) --mode $(QE_MODE)
 MSC_ARGS := --persistence $(PERSISTENCE)
-VIB_ARGS := --iters $(VIB_ITERS) --omega $(VIB_OMEGA) --xi $(VIB_XI)
+VIB_ARGS := --iters $(VIB_ITERS) --omega $(VIB_OMEGA) --xi $(VIB_XI) --step-tolerance $(VIB_STEP_TOL)
 PARAM_ARGS := $(if $(filter 0 no false,$(RELAX)),--no-relax)
 QUAD_ARGS := --resample $(RESAMPLE) $(if $(filter-out 0,$(SUBDIV)),--levels $(SUBDIV)) \
   $(if $(filter 0 no false,$(UNTANGLE)),--no-untangle)
@@ -64,5 +66,5 @@ help:
 	@echo "  LAMBDA=$(LAMBDA)  QUADS=$(QUADS)  DENSITY=$(DENSITY)  FEATURES=$(FEATURES)"
 	@echo "  FEATURE_ANGLE=$(FEATURE_ANGLE)  CORNER_ANGLE=$(CORNER_ANGLE)  MIN_FRAGMENT=$(MIN_FRAGMENT)"
 	@echo "  STENCIL_CONDITION=$(STENCIL_CONDITION)  DEPENDENCE_TOL=$(DEPENDENCE_TOL)  SOLVER=$(SOLVER)  QE_MODE=$(QE_MODE)  PERSISTENCE=$(PERSISTENCE)"
-	@echo "  REFINE=$(REFINE)  REFINE_MU=$(REFINE_MU)  REPAIR=$(REPAIR)  VIB_ITERS=$(VIB_ITERS)  RELAX=$(RELAX)  SUBDIV=$(SUBDIV)  RESAMPLE=$(RESAMPLE)  UNTANGLE=$(UNTANGLE)"
+	@echo "  REFINE=$(REFINE)  REFINE_MU=$(REFINE_MU)  REPAIR=$(REPAIR)  VIB_ITERS=$(VIB_ITERS)  VIB_OMEGA=$(VIB_OMEGA)  VIB_XI=$(VIB_XI)  VIB_STEP_TOL=$(VIB_STEP_TOL)  RELAX=$(RELAX)  SUBDIV=$(SUBDIV)  RESAMPLE=$(RESAMPLE)  UNTANGLE=$(UNTANGLE)"
 	@echo "Targets: all (default), $(STATE)/<stage> for stage in $(STAGES), test, build, deps, clean"

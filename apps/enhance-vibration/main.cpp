@@ -104,6 +104,9 @@ void fill_metrics(const vibration::VibrationResult& r, const vibration::Vibratio
   m["factor_seconds"] = r.factor_seconds;
   m["solve_seconds"] = r.solve_seconds;
   m["factor_nnz"] = r.factor_nnz;
+  m["factorizations"] = r.factorizations;
+  m["cg_iterations"] = r.cg_iterations;
+  m["cg_seconds"] = r.cg_seconds;
   m["final_damping"] = r.final_damping;
 }
 
@@ -138,7 +141,10 @@ void run(const Paths& paths, const vibration::VibrationOptions& o, const std::st
   const vibration::VibrationResult result = vibration::enhance_vibration(problem, with_progress);
 
   store::StateWriter state(paths.out, "enhance-vibration", timer, command,
-                           store::Json{{"iters", o.iterations}, {"omega", o.omega}, {"xi", o.xi}});
+                           store::Json{{"iters", o.iterations},
+                                       {"omega", o.omega},
+                                       {"xi", o.xi},
+                                       {"step_tolerance", o.step_tolerance}});
   state.add_input_state("qe", qe);
   state.write_array("f", store::matrix_to_npy<double>(result.f));
   state.write_array("amplitude_ratio", store::matrix_to_npy<double>(result.ratio));
@@ -155,7 +161,7 @@ int main(int argc, char** argv) {
       "enhance-vibration: vibration enhancement of a quasi-eigenfunction (paper sec. 3.4): "
       "minimises E = e_L + omega e_a + xi e_p (eq. 19, normalised: Laplacian residual relative "
       "to the QE's, mean amplitude imbalance, mean relative constraint violation) by damped "
-      "Gauss-Newton. Reads a solve-qe state; writes a vib state (f.npy).",
+      "Gauss-Newton. Reads a solve-qe state; writes a vib state (f.npy, amplitude_ratio.npy).",
       "enhance-vibration"};
   Paths paths;
   vibration::VibrationOptions options;
@@ -171,6 +177,13 @@ int main(int argc, char** argv) {
   app.add_option("--xi", options.xi, "Weight of the constraint penalty")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--step-tolerance", options.step_tolerance,
+                 "Relative residual at which a Gauss-Newton step solved by conjugate gradients on "
+                 "the last CHOLMOD factorisation is accepted (the factor is renewed when CG needs "
+                 "more than 20 iterations); 0 factorises J^T J at every step (exact Gauss-Newton, "
+                 "as the paper)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 0.5));
   add_common_options(app);
   return stage_main(app, argc, argv, [&] { run(paths, options, command_line(argc, argv)); });
 }

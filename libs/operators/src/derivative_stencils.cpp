@@ -42,7 +42,8 @@ LocalChart nearest_points(const LocalChart& chart, std::size_t head, std::size_t
 /// 5, or nearly collinear neighbours): the one-ring plus the nearest second-ring points, added one
 /// at a time from `min_points` on until the fit is well conditioned. A compact stencil instead of
 /// the whole second ring keeps J^T J of the vibration enhancement (whose amplitude rows span these
-/// stencils) about as sparse as (L - lambda I)^2. Returns false if even the whole second ring fails.
+/// stencils) about as sparse as (L - lambda I)^2. Returns false if even the whole second ring
+/// fails.
 bool compact_interior_fit(const ChartMesh& mesh, int v, const VertexRole& role,
                           const StencilOptions& o, LocalChart& chart, QuadraticFit& fit) {
   const LocalChart two = local_chart(mesh, v, 2, role.scaling);

@@ -168,7 +168,8 @@ TEST_CASE("valence-4 vertices get compact stencils that stay exact for quadratic
       CHECK(std::abs(fvv(c) - H(1, 1)) < 1e-9);
       // The whole second ring has 25 points (8 centres, 12 grid vertices round the 4 corners and
       // the vertex itself); the compact stencil keeps the 8 nearest.
-      const auto row_nnz = ops.stencils.Duu.outerIndexPtr()[c + 1] - ops.stencils.Duu.outerIndexPtr()[c];
+      const auto row_nnz =
+          ops.stencils.Duu.outerIndexPtr()[c + 1] - ops.stencils.Duu.outerIndexPtr()[c];
       CHECK(row_nnz == 8);
       ++checked;
     }

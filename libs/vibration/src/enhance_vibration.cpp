@@ -29,9 +29,18 @@
 // Hessians, so the fixed-frame Jacobian is the exact Jacobian of a smooth model.
 //
 // Steps. J = [sqrt(w_L)(L - lambda I); sqrt(omega w_a) dr/df; sqrt(xi w_p) S^-1 B] keeps its
-// pattern, so G = [J; sqrt(mu) I] is analysed once and G^T G = J^T J + mu I factorised
-// numerically per trial (CHOLMOD from G). A trial that raises E is rejected and mu grows 10x;
-// an accepted one shrinks mu 3x. If no trial of an iteration decreases E, the iteration stops.
+// pattern, so G = [J; sqrt(mu) I] is analysed once (METIS) and G^T G = J^T J + mu I factorised
+// numerically from G by CHOLMOD. A trial that raises E is rejected and mu grows 10x; an accepted
+// one shrinks mu 3x. If no trial of an iteration decreases E, the iteration stops.
+//
+// Inexact steps. Between iterations only the amplitude rows and mu change, so the last factor is
+// a good preconditioner for the next G^T G: the step is solved by conjugate gradients on it to a
+// relative residual of step_tolerance (0.1 by default, a standard truncated Gauss-Newton forcing
+// term), and the matrix is refactorised only when CG has not converged in kMaxCgIterations. One
+// CG iteration costs two triangular solves (about 1/30 of a numeric factorisation here), and
+// fandisk's ten iterations need one factorisation and about 35 CG iterations; the energies reached
+// agree with exact steps to 4 digits (docs/DESIGN.md, "Vibration steps"). step_tolerance = 0 is
+// exact Gauss-Newton: a factorisation at every trial, as the paper.
 
 #include "specquad/vibration/enhance_vibration.hpp"
 
@@ -173,6 +182,58 @@ void set_damping(NormalRows& nr, Eigen::Index n, double mu) {
   std::fill(v, v + n, std::sqrt(mu));
 }
 
+/// Conjugate-gradient iterations on the last factor before a step gives up and refactors.
+constexpr int kMaxCgIterations = 20;
+
+struct StaleFactorCg {
+  Eigen::VectorXd x;
+  int iterations = 0;
+  bool converged = false;
+  double relative_residual = 0.0;
+};
+
+/// Solves G^T G x = b by conjugate gradients preconditioned with `factor`, a Cholesky factor of
+/// an earlier G'^T G' (same pattern, older values). Stops when ||b - G^T G x|| <= tol ||b||.
+StaleFactorCg stale_factor_cg(const Eigen::SparseMatrix<double, Eigen::RowMajor, std::int64_t>& G,
+                              const qe::CholmodFactor& factor, const Eigen::VectorXd& b,
+                              double tolerance, int max_iterations) {
+  StaleFactorCg out;
+  const double b_norm = b.norm();
+  out.x = factor.solve(b);
+  if (b_norm == 0) {
+    out.converged = true;
+    return out;
+  }
+  Eigen::VectorXd r = b - G.transpose() * (G * out.x);
+  out.relative_residual = r.norm() / b_norm;
+  if (out.relative_residual <= tolerance) {
+    out.converged = true;
+    return out;
+  }
+  Eigen::VectorXd z = factor.solve(r);
+  Eigen::VectorXd p = z;
+  double rz = r.dot(z);
+  for (int k = 0; k < max_iterations; ++k) {
+    const Eigen::VectorXd Gp = G * p;
+    const double pKp = Gp.squaredNorm();
+    if (!(pKp > 0)) break;
+    const double alpha = rz / pKp;
+    out.x += alpha * p;
+    r -= alpha * (G.transpose() * Gp);
+    ++out.iterations;
+    out.relative_residual = r.norm() / b_norm;
+    if (out.relative_residual <= tolerance) {
+      out.converged = true;
+      return out;
+    }
+    z = factor.solve(r);
+    const double rz_new = r.dot(z);
+    p = z + (rz_new / rz) * p;
+    rz = rz_new;
+  }
+  return out;
+}
+
 }  // namespace
 
 RatioStats ratio_stats(const Eigen::VectorXd& ratio) {
@@ -228,10 +289,27 @@ VibrationResult enhance_vibration(const VibrationProblem& p, const VibrationOpti
       bool accepted = false;
       for (int trial = 0; trial < 12 && !accepted; ++trial) {
         set_damping(nr, n, mu_rel * mu_scale);
-        t0 = Clock::now();
-        chol.factorize_normal(nr.G, "J^T J + mu I (vibration enhancement)");
-        res.factor_seconds += seconds_since(t0);
-        const Eigen::VectorXd f_try = res.f - chol.solve(gradient);
+        Eigen::VectorXd step;
+        bool solved = false;
+        if (chol.factorized() && o.step_tolerance > 0) {
+          t0 = Clock::now();
+          const StaleFactorCg cg =
+              stale_factor_cg(nr.G, chol, gradient, o.step_tolerance, kMaxCgIterations);
+          res.cg_seconds += seconds_since(t0);
+          res.cg_iterations += cg.iterations;
+          if (cg.converged) {
+            step = cg.x;
+            solved = true;
+          }
+        }
+        if (!solved) {
+          t0 = Clock::now();
+          chol.factorize_normal(nr.G, "J^T J + mu I (vibration enhancement)");
+          res.factor_seconds += seconds_since(t0);
+          ++res.factorizations;
+          step = chol.solve(gradient);
+        }
+        const Eigen::VectorXd f_try = res.f - step;
         const EnergyTerms e = energy_in_frames(s, p, f_try, frames_of(s, o, f_try));
         if (std::isfinite(e.total) && e.total <= current.total) {
           res.f = f_try;

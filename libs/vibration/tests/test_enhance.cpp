@@ -59,3 +59,25 @@ TEST_CASE("bad sizes and lambda are refused") {
   p.constraint_scale.resize(1);
   CHECK_THROWS_AS(enhance_vibration(p, {}), specquad::InvalidInput);
 }
+
+TEST_CASE("inexact steps on the last factorisation reach the energy of exact Gauss-Newton") {
+  const VibrationProblem p = grid_problem(16);
+  VibrationOptions exact;
+  exact.iterations = 8;
+  exact.step_tolerance = 0.0;
+  VibrationOptions inexact = exact;
+  inexact.step_tolerance = 0.1;
+  const VibrationResult a = enhance_vibration(p, exact);
+  const VibrationResult b = enhance_vibration(p, inexact);
+  // Exact steps: one factorisation per trial, no CG.
+  CHECK(a.factorizations == a.iterations + a.rejected_steps);
+  CHECK(a.cg_iterations == 0);
+  // Inexact: fewer factorisations, CG instead, and E still never increases.
+  CHECK(b.factorizations < a.factorizations);
+  CHECK(b.cg_iterations > 0);
+  for (std::size_t i = 1; i < b.history.size(); ++i)
+    CHECK(b.history[i].total <= b.history[i - 1].total);
+  const double drop_exact = a.history.front().total - a.history.back().total;
+  const double drop_inexact = b.history.front().total - b.history.back().total;
+  CHECK(drop_inexact == Approx(drop_exact).epsilon(0.02));
+}

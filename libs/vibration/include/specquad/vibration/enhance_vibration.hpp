@@ -1,7 +1,9 @@
 #pragma once
 // Vibration enhancement (paper sec. 3.4, eq. 19): starting from the QE f0, minimise
 //   E(f) = e_L(f) + omega e_a(f) + xi e_p(f)
-// by Levenberg-Marquardt-damped Gauss-Newton with one CHOLMOD factorisation per trial step.
+// by Levenberg-Marquardt-damped Gauss-Newton. Steps are solved on a CHOLMOD factorisation of
+// J^T J + mu I, reused as a preconditioner for conjugate gradients in later iterations until it
+// stops being a good one.
 // The terms are normalised so that omega and xi mean the same on every mesh; see the comment at
 // the top of src/enhance_vibration.cpp.
 
@@ -31,6 +33,9 @@ struct VibrationOptions {
   double omega = 0.1;          ///< --omega: weight of the amplitude term
   double xi = 100.0;           ///< --xi: weight of the constraint penalty
   bool refresh_frames = true;  ///< principal frames recomputed from every iterate
+  /// --step-tolerance: a step solved by conjugate gradients on the last factorisation is accepted
+  /// at this relative residual ||G^T G d - g|| / ||g||; 0 factorises at every trial (exact steps).
+  double step_tolerance = 0.1;
   /// Called after each accepted iteration with its number (1-based) and the energy E (progress
   /// lines in the app); may be empty.
   std::function<void(int, double)> on_iteration;
@@ -59,6 +64,9 @@ struct VibrationResult {
   double constraint_residual_max = 0.0;  ///< max |B f - C| of the result
   double factor_seconds = 0.0;           ///< CHOLMOD numeric factorisations, summed
   double analyze_seconds = 0.0;          ///< the one symbolic analysis
+  int factorizations = 0;                ///< numeric CHOLMOD factorisations
+  int cg_iterations = 0;                 ///< conjugate-gradient iterations on a stale factor
+  double cg_seconds = 0.0;               ///< time in those iterations
   double solve_seconds = 0.0;            ///< whole optimisation
   std::int64_t factor_nnz = 0;
   double final_damping = 0.0;  ///< mu at the end, relative to the mean diagonal of J^T J
