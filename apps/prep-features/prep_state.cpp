@@ -78,6 +78,7 @@ void fill_metrics(const PreparedSurface& s, Json& m) {
   m["refined_from_vertices"] = s.refined_from_vertices;
   m["refined_from_faces"] = s.refined_from_faces;
   m["n_refine_splits"] = s.n_refine_splits;
+  m["n_refine_flips"] = s.n_refine_flips;
   m["min_angle_before_deg"] = s.min_angle_before_deg;
   m["min_angle_deg"] = s.min_angle_deg;
   m["normalise_scale"] = s.transform.scale;

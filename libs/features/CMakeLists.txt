@@ -4,7 +4,8 @@ add_library(specquad_features
   src/read_feature_edges.cpp
   src/density.cpp
   src/geodesic_distance.cpp
-  src/refine.cpp)
+  src/refine.cpp
+  src/delaunay_flips.cpp)
 target_include_directories(specquad_features PUBLIC include)
 target_link_libraries(specquad_features PUBLIC specquad_mesh specquad_core Eigen3::Eigen
   PRIVATE specquad_store)

@@ -18,6 +18,7 @@
 #include <Eigen/Geometry>
 
 #include "specquad/core/errors.hpp"
+#include "specquad/features/delaunay_flips.hpp"
 #include "specquad/features/refine.hpp"
 
 namespace specquad::features {
@@ -298,7 +299,9 @@ RefineResult refine_for_wavelength(const Eigen::MatrixXd& V, const Eigen::Matrix
       continue;
     n_splits += split_along_longest_edge_path(mesh, top, heap, lambda, options.max_vertices);
   }
-  return mesh.result(n_splits);
+  RefineResult out = mesh.result(n_splits);
+  if (n_splits > 0) out.n_flips = flip_flat_edges_to_delaunay(out.V, out.F, out.curve_edges);
+  return out;
 }
 
 }  // namespace specquad::features

@@ -69,18 +69,28 @@ double check_refinement(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   }
   CHECK(midpoint_error <= 1e-15);
 
-  // On the old surface: every refined face lies inside one old face, with the same orientation.
+  // On the old surface, with the same orientation: every refined face lies inside one old face,
+  // or (after the flips in flat regions) in the plane of an old face its corners lie on.
   const Sets face_sets = carriers(F, n_old, out.parent_edge);
   const Eigen::MatrixXd old_normals = specquad::mesh::face_normals(V, F);
   const Eigen::MatrixXd new_normals = specquad::mesh::face_normals(out.V, out.F);
-  int faces_off_surface = 0;
+  int faces_off_surface = 0, faces_across_old_edges = 0;
   for (int f = 0; f < out.F.rows(); ++f) {
     const auto common = intersect(intersect(face_sets[out.F(f, 0)], face_sets[out.F(f, 1)]),
                                   face_sets[out.F(f, 2)]);
-    if (common.empty() || old_normals.row(common[0]).dot(new_normals.row(f)) < 1 - 1e-9)
-      ++faces_off_surface;
+    if (!common.empty() && old_normals.row(common[0]).dot(new_normals.row(f)) >= 1 - 1e-9) continue;
+    ++faces_across_old_edges;
+    const Eigen::RowVector3d centre =
+        (out.V.row(out.F(f, 0)) + out.V.row(out.F(f, 1)) + out.V.row(out.F(f, 2))) / 3.0;
+    bool in_plane = false;
+    for (int k = 0; k < 3 && !in_plane; ++k)
+      for (int g : face_sets[out.F(f, k)])
+        in_plane = in_plane || (old_normals.row(g).dot(new_normals.row(f)) >= 1 - 1e-9 &&
+                                std::abs((centre - V.row(F(g, 0))).dot(old_normals.row(g))) < 1e-9);
+    faces_off_surface += !in_plane;
   }
   CHECK(faces_off_surface == 0);
+  if (out.n_flips == 0) CHECK(faces_across_old_edges == 0);
 
   // Curves: every refined curve edge lies inside one old curve edge of the same kind, and the
   // total length of each kind is unchanged.

@@ -65,6 +65,7 @@ void refine(const PrepOptions& o, PreparedSurface& s) {
   features::RefineResult rr =
       features::refine_for_wavelength(s.V, s.F, s.r, s.features, s.lambda, ro);
   s.n_refine_splits = rr.n_splits;
+  s.n_refine_flips = rr.n_flips;
   if (rr.n_splits == 0) {
     s.min_angle_deg = s.min_angle_before_deg;
     return;

@@ -2,7 +2,9 @@
 // Refinement of the input triangulation where it is too coarse for the target quad size
 // (paper section 3.3, end): edges longer than mu * pi / sqrt(-lambda * r) are split at their
 // midpoint by longest-edge bisection. The surface is kept exactly (new vertices lie on old edges);
-// curve edges split into two curve edges; r is interpolated linearly.
+// curve edges split into two curve edges; r is interpolated linearly. Afterwards, edges between
+// coplanar triangles are flipped to make flat regions Delaunay (delaunay_flips.hpp): the surface
+// does not change, and the valence-4/8 pattern of bisection gives way to a near-regular one.
 
 #include <cstdint>
 #include <vector>
@@ -27,6 +29,7 @@ struct RefineResult {
   Eigen::MatrixXi
       parent_edge;  ///< #V x 2: the old-or-new edge each new vertex split; -1 -1 for old
   std::int64_t n_splits = 0;
+  std::int64_t n_flips = 0;  ///< edges flipped after the bisection (0 if nothing was split)
 };
 
 /// The target edge length at density r: mu * pi / sqrt(-lambda * r).

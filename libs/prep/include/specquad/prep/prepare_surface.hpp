@@ -62,6 +62,7 @@ struct PreparedSurface {
   int refined_from_vertices = 0;  ///< #V before refinement (after cleaning)
   int refined_from_faces = 0;
   std::int64_t n_refine_splits = 0;
+  std::int64_t n_refine_flips = 0;  ///< edges flipped after bisection (flat regions made Delaunay)
   double min_angle_before_deg = 0.0;  ///< smallest triangle angle before refinement
   double min_angle_deg = 0.0;         ///< and after
 };
