@@ -19,6 +19,8 @@ FEATURES ?=
 FEATURE_ANGLE ?= 30
 CORNER_ANGLE ?= 40
 MIN_FRAGMENT ?= 0.05
+# feature curves ending inside the surface shorter than this many quad edges are dropped
+MIN_FEATURE_QUADS ?= 1
 REFINE ?= auto
 REFINE_MU ?= 0.25
 REPAIR ?= 0
@@ -47,7 +49,8 @@ UNTANGLE ?= 1
 # LAMBDA wins over QUADS, so LAMBDA=-2000 on the command line overrides an example's QUADS.
 WAVE_ARGS := $(if $(strip $(LAMBDA)),--lambda $(LAMBDA),$(if $(strip $(QUADS)),--target-quads $(QUADS)))
 PREP_ARGS := --mesh $(INPUT) $(WAVE_ARGS) --density $(DENSITY) --feature-angle $(FEATURE_ANGLE) \
-  --corner-angle $(CORNER_ANGLE) --min-fragment-length $(MIN_FRAGMENT) --refine $(REFINE) \
+  --corner-angle $(CORNER_ANGLE) --min-fragment-length $(MIN_FRAGMENT) \
+  --min-feature-quads $(MIN_FEATURE_QUADS) --refine $(REFINE) \
   --refine-mu $(REFINE_MU) $(if $(filter 1 yes true,$(REPAIR)),--repair) \
   $(if $(strip $(FEATURES)),--features $(FEATURES))
 
@@ -64,7 +67,7 @@ help:
 	@echo "Variables (current value):"
 	@echo "  MODEL=$(MODEL)  INPUT=$(INPUT)  OUT=$(OUT)"
 	@echo "  LAMBDA=$(LAMBDA)  QUADS=$(QUADS)  DENSITY=$(DENSITY)  FEATURES=$(FEATURES)"
-	@echo "  FEATURE_ANGLE=$(FEATURE_ANGLE)  CORNER_ANGLE=$(CORNER_ANGLE)  MIN_FRAGMENT=$(MIN_FRAGMENT)"
+	@echo "  FEATURE_ANGLE=$(FEATURE_ANGLE)  CORNER_ANGLE=$(CORNER_ANGLE)  MIN_FRAGMENT=$(MIN_FRAGMENT)  MIN_FEATURE_QUADS=$(MIN_FEATURE_QUADS)"
 	@echo "  STENCIL_CONDITION=$(STENCIL_CONDITION)  DEPENDENCE_TOL=$(DEPENDENCE_TOL)  SOLVER=$(SOLVER)  QE_MODE=$(QE_MODE)  PERSISTENCE=$(PERSISTENCE)"
 	@echo "  REFINE=$(REFINE)  REFINE_MU=$(REFINE_MU)  REPAIR=$(REPAIR)  VIB_ITERS=$(VIB_ITERS)  VIB_OMEGA=$(VIB_OMEGA)  VIB_XI=$(VIB_XI)  VIB_STEP_TOL=$(VIB_STEP_TOL)  RELAX=$(RELAX)  SUBDIV=$(SUBDIV)  RESAMPLE=$(RESAMPLE)  UNTANGLE=$(UNTANGLE)"
 	@echo "Targets: all (default), $(STATE)/<stage> for stage in $(STAGES), test, build, deps, clean"

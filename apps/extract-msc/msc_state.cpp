@@ -127,6 +127,7 @@ void write_msc_state(const MscInput& in, const MorseSmaleComplex& msc, store::St
   state.write_array("sector_cell", store::vector_to_npy(sector));
   state.write_array("f", store::matrix_to_npy<double>(in.f));
   fill_metrics(m, msc, state.metrics());
+  state.metrics()["n_free_curve_ends"] = in.complex.n_free_curve_ends;
 }
 
 }  // namespace specquad::msc

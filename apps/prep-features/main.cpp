@@ -32,6 +32,11 @@ void add_options(CLI::App& app, Paths& p, prep::PrepOptions& o) {
   app.add_option("--min-fragment-length", o.min_fragment_length,
                  "Drop isolated feature fragments shorter than this, normalised units ([-1,1]^3)")
       ->capture_default_str();
+  app.add_option("--min-feature-quads", o.min_feature_quads,
+                 "Drop feature curves that end inside the surface, and isolated groups of them, "
+                 "shorter than this many local quad edges (pi/sqrt(-lambda r)); 0 keeps them")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
   app.add_option("--density", o.density,
                  "Density r (quad edge ~ 1/sqrt(r)): uniform | file:PATH | "
                  "featuredist:ALPHA[,SIGMA] (r = 1 + ALPHA exp(-d/SIGMA), SIGMA default 0.1) | "

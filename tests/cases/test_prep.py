@@ -63,11 +63,23 @@ def case_fandisk():
 
 
 def case_block():
-    _, m, _ = prep("block", "--target-quads", 1500, "--refine", "none")
+    _, m, _ = prep("block", "--target-quads", 1500, "--refine", "none", "--min-feature-quads", 0)
     expect_equal(m["euler_characteristic"], -4, "block Euler characteristic (genus 3)")
     expect_equal(m["n_sharp_edges_detected"], 1027, "block edges sharper than 30 degrees")
     expect_equal(m["n_feature_curves"], BLOCK_CURVES, "block feature curves")
     expect_equal(m["n_corners"], BLOCK_CORNERS, "block corners")
+    expect_equal(m["n_short_features_removed"], 0, "block: nothing pruned at --min-feature-quads 0")
+
+
+def case_block_short_arc_piece_is_pruned():
+    # The short arc piece between two darts (0.073 long in normalised units) is shorter than one
+    # quad edge at 1500 quads (pi/sqrt(-lambda) = 0.082): by default it goes with its two corners.
+    _, m, _ = prep("block", "--target-quads", 1500, "--refine", "none")
+    expect_equal(m["n_short_features_removed"], 1, "block short feature curves removed")
+    expect(abs(m["short_feature_length_removed"] - 0.0726) < 0.001,
+           f"removed length {m['short_feature_length_removed']}")
+    expect_equal(m["n_feature_curves"], BLOCK_CURVES - 1, "block feature curves after pruning")
+    expect_equal(m["n_corners"], BLOCK_CORNERS - 2, "block corners after pruning")
 
 
 def case_refinement_keeps_surface_and_features():

@@ -30,7 +30,19 @@ MeshComplex mesh_complex(const Eigen::MatrixXi& F, int n_vertices,
       c.curve_edge[e] = 1;
       c.curve_vertex[c.topo.E(e, 0)] = c.curve_vertex[c.topo.E(e, 1)] = 1;
     }
-  for (int v : corners) c.corner[v] = c.curve_vertex[v] = 1;
+  // A corner where a feature curve ends inside the surface (one curve edge) is not forced to be
+  // a minimum: a forced minimum there has only the curve's last arc, and the cell around it would
+  // meet itself across that arc (docs/DESIGN.md, "Curve ends"). It stays a curve vertex.
+  std::vector<int> curve_valence(static_cast<std::size_t>(n_vertices), 0);
+  for (int e = 0; e < c.n_edges(); ++e)
+    if (c.curve_edge[e]) ++curve_valence[c.topo.E(e, 0)], ++curve_valence[c.topo.E(e, 1)];
+  for (int v : corners) {
+    c.curve_vertex[v] = 1;
+    if (curve_valence[v] == 1)
+      ++c.n_free_curve_ends;
+    else
+      c.corner[v] = 1;
+  }
   return c;
 }
 

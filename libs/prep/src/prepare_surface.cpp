@@ -51,6 +51,28 @@ void choose_lambda(const PrepOptions& o, int n_input_faces, PreparedSurface& s) 
   s.lambda = features::lambda_for_target_quads(s.target_quads, s.V, s.F, s.r);
 }
 
+/// Density and lambda from the current curves (the density may depend on them: featuredist).
+void density_and_lambda(const PrepOptions& o, int n_input_faces, PreparedSurface& s) {
+  const features::DensitySpec spec = features::parse_density_spec(o.density);
+  s.r = features::evaluate_density(spec, s.V, s.F, s.features, s.input_vertex, s.n_input_vertices);
+  s.density_scale = features::scale_to_unit_min(s.r);
+  choose_lambda(o, n_input_faces, s);
+}
+
+/// Drops feature curves shorter than --min-feature-quads local quad edges (prune_features.hpp),
+/// then recomputes density and lambda if anything went.
+void prune_short_features(const PrepOptions& o, const std::vector<std::array<int, 2>>& user_edges,
+                          int n_input_faces, PreparedSurface& s) {
+  if (!(o.min_feature_quads > 0)) return;
+  const Eigen::VectorXd min_length =
+      o.min_feature_quads * std::numbers::pi / (-s.lambda * s.r.array()).sqrt();
+  features::FeatureGraph pruned = features::prune_short_features(
+      s.V, s.F, s.features, min_length, user_edges, o.corner_angle, &s.prune_report);
+  if (s.prune_report.n_curves_removed == 0) return;
+  s.features = std::move(pruned);
+  density_and_lambda(o, n_input_faces, s);
+}
+
 void refine(const PrepOptions& o, PreparedSurface& s) {
   s.refined_from_vertices = static_cast<int>(s.V.rows());
   s.refined_from_faces = static_cast<int>(s.F.rows());
@@ -102,6 +124,9 @@ void validate(const PrepOptions& o) {
   if (!(o.min_fragment_length >= 0.0 && std::isfinite(o.min_fragment_length)))
     throw InvalidInput("--min-fragment-length " + number(o.min_fragment_length) +
                        ": must be >= 0 (normalised units)");
+  if (!(o.min_feature_quads >= 0.0 && o.min_feature_quads <= 100.0))
+    throw InvalidInput("--min-feature-quads " + number(o.min_feature_quads) +
+                       ": must be in [0, 100] quad edges (0 keeps every curve)");
   if (o.refine != "auto" && o.refine != "none")
     throw InvalidInput("--refine '" + o.refine + "': must be auto or none");
   if (!(o.refine_mu > 0.0 && o.refine_mu <= 10.0))
@@ -140,10 +165,9 @@ PreparedSurface prepare_surface(const mesh::PolygonSoup& soup, const std::string
   s.features = features::detect_features(s.V, s.F, fo, &s.feature_report);
 
   start(timer, "density");
-  const features::DensitySpec spec = features::parse_density_spec(o.density);
-  s.r = features::evaluate_density(spec, s.V, s.F, s.features, s.input_vertex, s.n_input_vertices);
-  s.density_scale = features::scale_to_unit_min(s.r);
-  choose_lambda(o, static_cast<int>(clean.F.rows()), s);
+  density_and_lambda(o, static_cast<int>(clean.F.rows()), s);
+  start(timer, "short features");
+  prune_short_features(o, fo.user_edges, static_cast<int>(clean.F.rows()), s);
 
   start(timer, "refine");
   refine(o, s);

@@ -22,7 +22,10 @@ struct MeshComplex {
   std::vector<char> curve_edge;    ///< #E: edge lies on a boundary or feature curve
   std::vector<char> curve_vertex;  ///< #V: vertex lies on a curve
   std::vector<char> corner;        ///< #V: corner vertex (forced minimum)
-  std::vector<int> edge_curve;     ///< #E: curve id of a curve edge (-1 if unknown or none)
+  /// Corners given to mesh_complex where a curve ends inside the surface (one curve edge): kept as
+  /// curve vertices, not forced minima.
+  int n_free_curve_ends = 0;
+  std::vector<int> edge_curve;  ///< #E: curve id of a curve edge (-1 if unknown or none)
   int n_vertices() const { return static_cast<int>(curve_vertex.size()); }
   int n_edges() const { return static_cast<int>(topo.E.rows()); }
   int n_faces() const { return static_cast<int>(F.rows()); }
@@ -33,7 +36,8 @@ struct MeshComplex {
 };
 
 /// Builds the complex. curve_edges is #C x 2 (vertex pairs) with curve ids curve_ids (#C, or
-/// empty), corners lists corner vertices. Throws TopologyError for a non-manifold mesh,
+/// empty), corners lists corner vertices (those with a single curve edge become free curve ends,
+/// see MeshComplex::n_free_curve_ends). Throws TopologyError for a non-manifold mesh,
 /// InvalidInput if a curve pair is not an edge.
 MeshComplex mesh_complex(const Eigen::MatrixXi& F, int n_vertices,
                          const Eigen::MatrixXi& curve_edges, const std::vector<int>& corners,

@@ -1,0 +1,36 @@
+#pragma once
+// Feature curves too short for the element size. A quad mesh can follow a curve only with whole
+// element edges: a sharp-edge curve shorter than one quad edge that ends inside the surface, or a
+// whole group of feature edges shorter than that, cannot be followed, and in the Morse-Smale
+// complex it leaves a minimum with a single arc, i.e. a cell that meets itself (docs/DESIGN.md,
+// "Short features").
+
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "specquad/features/feature_graph.hpp"
+
+namespace specquad::features {
+
+struct PruneReport {
+  int n_curves_removed = 0;     ///< dangling curves and short groups removed
+  int n_edges_removed = 0;      ///< their edges
+  double length_removed = 0.0;  ///< their total length, V's units
+};
+
+/// Removes, repeatedly until none is left, every feature curve (kind Feature) shorter than
+/// `min_length` that ends at a free end (a vertex with one curve edge), and every connected group
+/// of feature curves that touches no boundary and is shorter than `min_length` in total.
+/// `min_length` is per vertex (#V, V's units: the local quad edge length times a factor), averaged
+/// over a curve's vertices (and, length-weighted, over a group's curves). Curves
+/// holding a user edge (`protected_edges`, vertex pairs) and boundary curves are never removed.
+/// The curves are rebuilt with build_feature_graph (corner angle `corner_angle_deg`). Returns the
+/// new graph; `report` (optional) says what went.
+FeatureGraph prune_short_features(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                                  const FeatureGraph& graph, const Eigen::VectorXd& min_length,
+                                  const std::vector<std::array<int, 2>>& protected_edges,
+                                  double corner_angle_deg, PruneReport* report = nullptr);
+
+}  // namespace specquad::features

@@ -1,0 +1,92 @@
+#include <catch2/catch.hpp>
+
+#include "specquad/features/feature_graph.hpp"
+#include "specquad/features/prune_features.hpp"
+#include "specquad/testing/planar_grid.hpp"
+
+using namespace specquad::features;
+
+namespace {
+
+/// A 20 x 20 grid on [-1,1]^2 (edge 0.1) with its boundary, and interior feature edges along
+/// grid lines: a long line y = 0 from x = -0.8 to 0.8 (16 edges) with a branch going up from x = 0
+/// for `branch` edges, and an isolated segment of `island` edges along y = 0.6.
+struct Scene {
+  specquad::test::PlanarGrid g = specquad::test::planar_grid(20, 0.0);
+  Eigen::MatrixXi edges;
+  std::vector<CurveKind> kinds;
+  FeatureGraph graph;
+  Scene(int branch, int island) {
+    Eigen::MatrixXi boundary;
+    std::vector<int> corners;
+    specquad::test::grid_curves(g, boundary, corners);
+    std::vector<std::array<int, 2>> feature;
+    for (int i = 2; i < 18; ++i) feature.push_back({g.index(i, 10), g.index(i + 1, 10)});
+    for (int j = 10; j < 10 + branch; ++j) feature.push_back({g.index(10, j), g.index(10, j + 1)});
+    for (int i = 4; i < 4 + island; ++i) feature.push_back({g.index(i, 16), g.index(i + 1, 16)});
+    edges.resize(boundary.rows() + static_cast<int>(feature.size()), 2);
+    edges.topRows(boundary.rows()) = boundary;
+    kinds.assign(boundary.rows(), CurveKind::Boundary);
+    for (std::size_t k = 0; k < feature.size(); ++k) {
+      edges.row(boundary.rows() + static_cast<int>(k)) << feature[k][0], feature[k][1];
+      kinds.push_back(CurveKind::Feature);
+    }
+    graph = build_feature_graph(g.V, g.F, edges, kinds, {}, 40.0);
+  }
+  double feature_length(const FeatureGraph& h) const {
+    double length = 0;
+    for (Eigen::Index k = 0; k < h.curve_edges.rows(); ++k)
+      if (h.edge_kind[k] == CurveKind::Feature)
+        length += (g.V.row(h.curve_edges(k, 0)) - g.V.row(h.curve_edges(k, 1))).norm();
+    return length;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("a dangling branch and an island shorter than the threshold go, the rest stays",
+          "[features]") {
+  Scene s(2, 2);  // branch 0.2 long, island 0.2 long; threshold 0.35
+  const Eigen::VectorXd min_length = Eigen::VectorXd::Constant(s.g.V.rows(), 0.35);
+  PruneReport report;
+  const FeatureGraph out =
+      prune_short_features(s.g.V, s.g.F, s.graph, min_length, {}, 40.0, &report);
+  CHECK(report.n_curves_removed == 2);
+  CHECK(report.n_edges_removed == 4);
+  CHECK(report.length_removed == Approx(0.4));
+  CHECK(s.feature_length(out) == Approx(1.6));  // the line y = 0, now one curve
+  CHECK(out.n_boundary_loops == 1);
+  // The branch's foot is no longer a junction: the line is a single curve again.
+  int feature_curves = 0;
+  for (int c = 0; c < out.n_curves(); ++c)
+    feature_curves += out.curve_kind[c] == CurveKind::Feature;
+  CHECK(feature_curves == 1);
+}
+
+TEST_CASE("long branches, protected edges and a zero threshold are kept", "[features]") {
+  Scene s(5, 2);  // branch 0.5 long
+  const Eigen::VectorXd min_length = Eigen::VectorXd::Constant(s.g.V.rows(), 0.35);
+  PruneReport report;
+  const std::vector<std::array<int, 2>> user = {{s.g.index(4, 16), s.g.index(5, 16)}};
+  const FeatureGraph out =
+      prune_short_features(s.g.V, s.g.F, s.graph, min_length, user, 40.0, &report);
+  CHECK(report.n_curves_removed == 0);
+  CHECK(s.feature_length(out) == Approx(s.feature_length(s.graph)));
+  const FeatureGraph none = prune_short_features(
+      s.g.V, s.g.F, s.graph, Eigen::VectorXd::Zero(s.g.V.rows()), {}, 40.0, &report);
+  CHECK(report.n_curves_removed == 0);
+  CHECK(none.curve_edges == s.graph.curve_edges);
+}
+
+TEST_CASE("removing a branch can leave a new short dangling curve, which goes next", "[features]") {
+  // Threshold 1.7: the branch (0.2) goes first; then the whole line (1.6) is an isolated group
+  // shorter than the threshold and goes too; the boundary stays.
+  Scene s(2, 0);
+  const Eigen::VectorXd min_length = Eigen::VectorXd::Constant(s.g.V.rows(), 1.7);
+  PruneReport report;
+  const FeatureGraph out =
+      prune_short_features(s.g.V, s.g.F, s.graph, min_length, {}, 40.0, &report);
+  CHECK(s.feature_length(out) == 0.0);
+  CHECK(report.length_removed == Approx(1.8));
+  CHECK(out.n_boundary_loops == 1);
+}
