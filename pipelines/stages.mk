@@ -39,6 +39,7 @@ ifeq ($(filter test build deps configure clean-build help,$(MAKECMDGOALS)),)
   $(call record_params,msc,$(MSC_ARGS))
   $(call record_params,param,$(PARAM_ARGS))
   $(call record_params,quad,$(QUAD_ARGS))
+  $(call record_params,render,$(RENDER_ARGS))
 endif
 
 .PHONY: all clean
@@ -90,11 +91,11 @@ $(MESH_FILES): $(STATE)/quad.%: $(STATE)/quad
 $(STATE)/report.json: $(STATE)/quad $(BIN)/mesh-report
 	$(BIN)/mesh-report --in $< --out $@ > $(STATE)/report.txt
 
-$(STATE)/qe.png: $(STATE)/msc $(BIN)/render
-	$(BIN)/render --in $< --what qe --out $@ --quiet
-$(STATE)/msc.png: $(STATE)/msc $(BIN)/render
-	$(BIN)/render --in $< --what msc --out $@ --quiet
-$(STATE)/density.png: $(STATE)/prep $(BIN)/render
-	$(BIN)/render --in $< --what density --out $@ --quiet
-$(STATE)/quad.png: $(STATE)/quad $(BIN)/render
-	$(BIN)/render --in $< --what quad --out $@ --quiet
+$(STATE)/qe.png: $(STATE)/msc $(call params_file,render) $(BIN)/render
+	$(BIN)/render --in $< --what qe --out $@ --quiet $(RENDER_ARGS)
+$(STATE)/msc.png: $(STATE)/msc $(call params_file,render) $(BIN)/render
+	$(BIN)/render --in $< --what msc --out $@ --quiet $(RENDER_ARGS)
+$(STATE)/density.png: $(STATE)/prep $(call params_file,render) $(BIN)/render
+	$(BIN)/render --in $< --what density --out $@ --quiet $(RENDER_ARGS)
+$(STATE)/quad.png: $(STATE)/quad $(call params_file,render) $(BIN)/render
+	$(BIN)/render --in $< --what quad --out $@ --quiet $(RENDER_ARGS)

@@ -22,7 +22,7 @@ using namespace specquad::render_app;
 namespace {
 
 struct Args {
-  std::string in, mesh, what, out, view = "auto", size = "1000x800", label;
+  std::string in, mesh, what, out, view = "auto", size = "1000x800", label, up = "z";
   int supersample = 2;
 };
 
@@ -83,6 +83,7 @@ void run(const Args& a) {
   const auto [w, h] = parse_size(a.size);
   render::RenderOptions o;
   o.width = w, o.height = h, o.view = parse_view_option(a.view), o.supersample = a.supersample;
+  o.up = a.up.at(0);
   Context c{"", std::nullopt, a.label, w, h};
   if (a.in.empty() == a.mesh.empty()) throw InvalidInput("give exactly one of --in and --mesh");
   if (!a.mesh.empty() && a.what != "quad") throw InvalidInput("--mesh: only with --what quad");
@@ -139,6 +140,11 @@ int main(int argc, char** argv) {
          "bottom, front, back, left, right, iso (= three-quarter: azimuth 35, elevation 30) "
          "or AZIMUTH,ELEVATION in degrees (0,0 looks along +y; z is up)")
       ->capture_default_str();
+  app.add_option("--up", a.up,
+                 "The model's up axis: z (CAD parts), y (most scans and graphics models) or x; "
+                 "--view is read with that axis up")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"x", "y", "z"}));
   app.add_option("--size", a.size, "Picture size WxH in pixels, each in [16, 4096]")
       ->capture_default_str();
   app.add_option("--label", a.label,

@@ -2,3 +2,5 @@
 LAMBDA ?= -8600
 DENSITY ?= uniform
 FEATURE_ANGLE ?= 30
+# The car body lies along z with y up.
+RENDER_UP ?= y

@@ -3,3 +3,5 @@
 QUADS ?= 1500
 DENSITY ?= uniform
 FEATURE_ANGLE ?= 0
+# Scanned in the usual y-up frame.
+RENDER_UP ?= y

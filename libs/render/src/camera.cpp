@@ -21,6 +21,12 @@ Eigen::Vector3d camera_direction(const View& v) {
 
 }  // namespace
 
+Eigen::Vector3d from_up_frame(char up, const Eigen::Vector3d& d) {
+  if (up == 'y') return {d.x(), d.z(), -d.y()};
+  if (up == 'x') return {d.z(), d.x(), d.y()};
+  return d;
+}
+
 std::optional<View> parse_view(const std::string& text) {
   static const std::map<std::string, View> presets = {
       {"top", {0, 90}},   {"bottom", {0, -90}}, {"front", {0, 0}}, {"back", {180, 0}},
@@ -35,21 +41,27 @@ std::optional<View> parse_view(const std::string& text) {
   return v;
 }
 
-View auto_view(const Eigen::Vector3d& extent) {
+View auto_view(const Eigen::Vector3d& world_extent, char up) {
+  // The extent in the up frame (from_up_frame maps its axes onto the world's, up to sign).
+  Eigen::Vector3d extent;
+  for (int k = 0; k < 3; ++k)
+    extent(k) = from_up_frame(up, Eigen::Vector3d::Unit(k)).cwiseAbs().dot(world_extent);
   const double largest = extent.maxCoeff();
   if (largest > 0) {
-    if (extent.z() < 1e-3 * largest) return {0, 90};
-    if (extent.y() < 1e-3 * largest) return {0, 0};
-    if (extent.x() < 1e-3 * largest) return {90, 0};
+    if (extent.z() < 1e-3 * largest) return {0, 90, up};
+    if (extent.y() < 1e-3 * largest) return {0, 0, up};
+    if (extent.x() < 1e-3 * largest) return {90, 0, up};
   }
-  return {35, 30};
+  return {35, 30, up};
 }
 
 Camera::Camera(const View& view, const std::vector<Eigen::Vector3d>& points,
                const PixelRect& target, double margin) {
-  back_ = camera_direction(view);
-  const Eigen::Vector3d world_up =
-      std::abs(back_.z()) > 0.999 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitZ();
+  back_ = from_up_frame(view.up, camera_direction(view));
+  const Eigen::Vector3d model_up = from_up_frame(view.up, Eigen::Vector3d::UnitZ());
+  const Eigen::Vector3d world_up = std::abs(back_.dot(model_up)) > 0.999
+                                       ? from_up_frame(view.up, Eigen::Vector3d::UnitY())
+                                       : model_up;
   right_ = world_up.cross(back_).normalized();
   up_ = back_.cross(right_);
   double xmin = 0, xmax = 0, ymin = 0, ymax = 0;

@@ -115,7 +115,9 @@ float lambert(const Eigen::Vector3d& n, const Camera& camera) {
 }
 
 View chosen_view(const Scene& scene, const RenderOptions& options) {
-  return options.view.value_or(auto_view(extent_of(scene.all_points())));
+  View v = options.view.value_or(auto_view(extent_of(scene.all_points()), options.up));
+  v.up = options.up;
+  return v;
 }
 
 Image render_scene(const Scene& scene, const RenderOptions& o) {

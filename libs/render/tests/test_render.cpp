@@ -200,6 +200,24 @@ TEST_CASE("views: presets, azimuth,elevation, rejects, automatic choice", "[rend
   CHECK(top.project({0, 0, 1}).z() < top.project({0, 0, 0}).z());
 }
 
+TEST_CASE("a y-up model: the up frame, its automatic view and screen up", "[render]") {
+  CHECK(from_up_frame('y', Vector3d::UnitZ()).isApprox(Vector3d::UnitY()));
+  CHECK(from_up_frame('x', Vector3d::UnitZ()).isApprox(Vector3d::UnitX()));
+  CHECK(from_up_frame('z', Vector3d(1, 2, 3)).isApprox(Vector3d(1, 2, 3)));
+  // A domain flat in y is planar seen from "above" when y is up.
+  CHECK(auto_view({2, 0, 2}, 'y').elevation_deg == 90);
+  CHECK(auto_view({2, 0, 2}, 'y').up == 'y');
+  // The three-quarter view of a y-up box: world +y points up on the screen.
+  const Camera cam(View{35, 30, 'y'}, {Vector3d(-1, -1, -1), Vector3d(1, 1, 1)}, {0, 0, 100, 100},
+                   0);
+  CHECK(cam.up().dot(Vector3d::UnitY()) > 0.8);
+  CHECK(cam.project({0, 1, 0}).y() < cam.project({0, -1, 0}).y());  // higher y, higher on screen
+  // Looking straight down the up axis still gives a valid frame.
+  const Camera top(View{0, 90, 'y'}, {Vector3d(-1, 0, -1), Vector3d(1, 0, 1)}, {0, 0, 100, 100}, 0);
+  CHECK(top.towards_camera().isApprox(Vector3d::UnitY()));
+  CHECK(std::abs(top.up().dot(top.towards_camera())) < 1e-12);
+}
+
 TEST_CASE("PNG round trip keeps every byte, the same picture gives the same file", "[render]") {
   testing::ScratchDir dir("render");
   const Image img = render_scene(two_squares(false), top_view(64, 48));

@@ -10,6 +10,9 @@
 //   iso = three-quarter (35,30): front-right, from above.
 // * screen "up" is world +z projected into the image plane; for top and bottom views (where z is
 //   the view axis) it is +y.
+// * a model whose up axis is y (common for scans and graphics models) or x is seen the same way
+//   with View::up = 'y' or 'x': the axes above are then read in a right-handed frame with that
+//   axis up (up 'y': the front view looks along -z, x stays to the right).
 
 #include <optional>
 #include <string>
@@ -23,7 +26,12 @@ namespace specquad::render {
 /// A view direction as azimuth and elevation in degrees (see the file comment).
 struct View {
   double azimuth_deg = 35, elevation_deg = 30;
+  char up = 'z';  ///< the world axis that is "up": 'x', 'y' or 'z'
 };
+
+/// A direction given in the z-up frame of the conventions above, in world coordinates for a
+/// model whose up axis is `up` ('x', 'y' or 'z').
+Eigen::Vector3d from_up_frame(char up, const Eigen::Vector3d& d);
 
 /// Parses "top|bottom|front|back|left|right|iso|three-quarter" or "AZ,EL" (degrees, elevation in
 /// [-90, 90]). Returns nullopt for anything else.
@@ -32,7 +40,8 @@ std::optional<View> parse_view(const std::string& text);
 /// The automatic view for points spanning `extent` (the bounding box's side lengths): planar
 /// inputs (one side below 1e-3 of the largest) are seen along their normal axis (top for a z-flat
 /// domain, front for y-flat, right for x-flat), everything else from the three-quarter view.
-View auto_view(const Eigen::Vector3d& extent);
+/// `up` is the model's up axis; the result has it too.
+View auto_view(const Eigen::Vector3d& extent, char up = 'z');
 
 /// A pixel rectangle [x0, x1) x [y0, y1).
 struct PixelRect {

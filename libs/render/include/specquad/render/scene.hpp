@@ -60,6 +60,7 @@ struct Scene {
 struct RenderOptions {
   int width = 1000, height = 800;  ///< final picture, pixels
   std::optional<View> view;        ///< nullopt: auto_view of the scene's bounding box
+  char up = 'z';                   ///< the model's up axis ('x', 'y', 'z'); replaces view->up
   int supersample = 2;             ///< samples per pixel per axis (lowered above 16M samples)
   Rgb background = rgb8(255, 255, 255);
   std::optional<PixelRect> frame;  ///< where the scene is fitted (default: everything)
