@@ -96,6 +96,7 @@ void fill_metrics(const MscMetrics& m, const MorseSmaleComplex& msc, store::Json
   j["persistence_threshold"] = msc.persistence_threshold;
   j["n_pairs_cancelled"] = msc.n_pairs_cancelled;
   j["n_cells_repaired"] = msc.n_cells_repaired;
+  j["n_curves_without_saddle"] = msc.n_curves_without_saddle;
   j["warnings"] = msc.warnings;
 }
 

@@ -124,8 +124,16 @@ int repair_enclosed_extrema(const MeshComplex& c, DiscreteGradient& g, MorseSmal
           std::find(cell.corners.begin(), cell.corners.end(), a.saddle) != cell.corners.end() &&
           std::find(cell.corners.begin(), cell.corners.end(), a.extremum) != cell.corners.end();
       if (!in_cell) continue;
-      if (cancel_pair(c, g, msc.nodes[a.saddle].cell, a.cells.front(), a.descending)) {
+      const int saddle_edge = msc.nodes[a.saddle].cell;
+      if (cancel_pair(c, g, saddle_edge, a.cells.front(), a.descending)) {
         ++repaired;
+        break;
+      }
+      // A minimum on a curve whose only arc comes from an interior saddle: its curve has no
+      // saddle of its own, so the layout cannot follow it anyway; the interior saddle takes it.
+      if (a.descending && cancel_pair(c, g, saddle_edge, a.cells.front(), true, true)) {
+        ++repaired;
+        ++msc.n_curves_without_saddle;
         break;
       }
     }

@@ -86,11 +86,12 @@ bool still_cancellable(const MeshComplex& c, const DiscreteGradient& g, const Ca
 
 }  // namespace
 
-bool cancel_pair(const MeshComplex& c, DiscreteGradient& g, int saddle, int start,
-                 bool descending) {
+bool cancel_pair(const MeshComplex& c, DiscreteGradient& g, int saddle, int start, bool descending,
+                 bool across_strata) {
   const int extremum = descending ? descend(c, g, start).back() : ascend(c, g, start).back();
-  if (descending && (c.corner[extremum] || c.curve_vertex[extremum] != c.curve_edge[saddle]))
-    return false;
+  const bool strata_differ = c.curve_vertex[extremum] != c.curve_edge[saddle];
+  const bool allowed_across = across_strata && !c.curve_edge[saddle] && c.curve_vertex[extremum];
+  if (descending && (c.corner[extremum] || (strata_differ && !allowed_across))) return false;
   if (!descending && c.curve_edge[saddle]) return false;
   const Candidate k{0.0, saddle, descending, start, extremum};
   if (!g.edge_critical(saddle) || !still_cancellable(c, g, k)) return false;

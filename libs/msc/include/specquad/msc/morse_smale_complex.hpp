@@ -74,6 +74,8 @@ struct MorseSmaleComplex {
   std::vector<int> sector_cell;
   int n_pairs_cancelled = 0;
   int n_cells_repaired = 0;  ///< degenerate cells removed by cancelling an enclosed extremum
+  /// of which: minima on a curve without a saddle of its own, cancelled with an interior saddle
+  int n_curves_without_saddle = 0;
   double persistence_threshold = 0.0;  ///< absolute, in units of f
   std::vector<std::string> warnings;   ///< curve stretches where f does not behave, etc.
 };
@@ -92,7 +94,11 @@ std::vector<int> ascend(const MeshComplex& c, const DiscreteGradient& g, int fac
 /// Cancels the saddle edge `saddle` with the extremum its gradient path from `start` (an end vertex
 /// if `descending`, else a coface) reaches, by reversing that path. Refuses (returns false) if the
 /// pair is not joined by exactly one path, crosses strata, or the extremum is a corner.
-bool cancel_pair(const MeshComplex& c, DiscreteGradient& g, int saddle, int start, bool descending);
+/// `across_strata` lets an interior saddle cancel a (non-corner) minimum on a curve: only the
+/// repair of a curve that has no saddle of its own uses it (docs/DESIGN.md, "Curves without a
+/// saddle").
+bool cancel_pair(const MeshComplex& c, DiscreteGradient& g, int saddle, int start, bool descending,
+                 bool across_strata = false);
 
 /// Cancels pairs below `threshold` (absolute) in order of persistence, never touching corners and
 /// never pairing across strata (curve cells only with curve cells). Returns the number cancelled.
