@@ -108,6 +108,25 @@ def case_fandisk_featuredist_targets():
     expect(r["size_rms_log2_ratio"] <= 0.25, f"fandisk size fidelity {r['size_rms_log2_ratio']}")
 
 
+def case_rockerarm_runs_through_with_defaults():
+    """A part whose creases end inside smooth blends, with every parameter at its default (what
+    INPUT=any.obj does): short dangling curves are pruned, free curve ends are not forced minima,
+    and the layout is pure quad, so every stage runs through."""
+    out, r = quad_chain("rockerarm", vibration=True)
+    prep = metrics(out / "prep")
+    msc = metrics(out / "msc")
+    print(f"rockerarm: {prep['n_short_features_removed']} short curves pruned, "
+          f"{msc['n_free_curve_ends']} free curve ends, {r['n_quads']} quads, "
+          f"{r['n_singularities']} singularities, {r['n_inverted_quads']} inverted, Hausdorff "
+          f"{r['hausdorff_fraction_of_diagonal']:.4f}")
+    expect(prep["n_short_features_removed"] > 0, "rockerarm: no short feature curve pruned")
+    expect(msc["n_free_curve_ends"] > 0, "rockerarm: no free curve end")
+    expect_equal(msc["n_cells"], msc["n_quad_cells"], "rockerarm: quad cells")
+    expect(r["pure_quad"], "rockerarm: pure quad")
+    expect(r["hausdorff_fraction_of_diagonal"] < 0.05,
+           f"rockerarm Hausdorff {r['hausdorff_fraction_of_diagonal']}")
+
+
 def case_same_bytes_twice():
     """param-relax (per-cell maps in parallel) and subdivide give the same bytes on a rerun."""
     out, _ = quad_chain("square", "--lambda", -(4 * math.pi) ** 2, tag="-again",
