@@ -6,6 +6,7 @@
 #include "msc_state.hpp"
 #include "specquad/core/log.hpp"
 #include "specquad/core/stage_main.hpp"
+#include "specquad/msc/local_amplitude.hpp"
 
 using namespace specquad;
 
@@ -14,6 +15,10 @@ namespace {
 struct Paths {
   std::string in, out;
 };
+
+/// Where f is below this fraction of its largest local amplitude, persistence is measured as if
+/// the amplitude were this: f there is too weak to trust its smallest wiggles.
+constexpr double kAmplitudeFloor = 0.05;
 
 void print_summary(const store::Json& m) {
   log_info("extract-msc: " + std::to_string(m["n_minima"].get<int>()) + " minima, " +
@@ -36,13 +41,22 @@ void run(const Paths& p, const msc::MscOptions& o, const std::string& command) {
   const auto prep = qe.find_upstream("prep-features");
   if (!prep) throw InvalidInput(p.in + ": no prep-features state upstream of it");
   const msc::MscInput in = msc::read_msc_input(qe, *prep);
+  timer.start("local amplitude");
+  const double lambda = qe.metrics().value("lambda", 0.0);
+  const int rings = msc::wavelength_rings(in.complex, in.V, lambda);
+  const Eigen::VectorXd amplitude =
+      msc::relative_local_amplitude(in.complex, in.f, rings, kAmplitudeFloor);
   timer.start("morse-smale complex");
-  const msc::MorseSmaleComplex complex = msc::morse_smale_complex(in.complex, in.f, o);
+  const msc::MorseSmaleComplex complex = msc::morse_smale_complex(in.complex, in.f, o, &amplitude);
 
   store::StateWriter state(p.out, "extract-msc", timer, command,
-                           store::Json{{"persistence", o.persistence}, {"repair", o.repair}});
+                           store::Json{{"persistence", o.persistence},
+                                       {"repair", o.repair},
+                                       {"local_persistence", o.local_persistence}});
   state.add_input_state("qe", qe);
   msc::write_msc_state(in, complex, state);
+  state.metrics()["amplitude_rings"] = rings;
+  state.metrics()["amplitude_min"] = amplitude.minCoeff();
   state.timer().stop();
   print_summary(state.metrics());
   state.commit();
@@ -66,6 +80,10 @@ int main(int argc, char** argv) {
                  "fraction of the range of f (corners are never cancelled)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  app.add_flag("--local-persistence,!--global-persistence", options.local_persistence,
+               "Measure persistence against the range of f near the pair (its largest |f| within "
+               "one wavelength, relative to the largest anywhere, at least 0.05) instead of the "
+               "global range alone, so weakly vibrating regions keep their cells (default on)");
   app.add_flag("--repair,!--no-repair", options.repair,
                "Repair degenerate cells by cancelling an extremum enclosed by one saddle's two "
                "arcs (default on)");

@@ -160,7 +160,7 @@ std::string cell_kind_name(CellKind k) {
 }
 
 MorseSmaleComplex morse_smale_complex(const MeshComplex& c, const Eigen::VectorXd& f,
-                                      const MscOptions& o) {
+                                      const MscOptions& o, const Eigen::VectorXd* amplitude) {
   if (f.size() != c.n_vertices())
     throw InvalidInput("extract-msc: f has " + std::to_string(f.size()) + " values for " +
                        std::to_string(c.n_vertices()) + " vertices");
@@ -168,7 +168,11 @@ MorseSmaleComplex morse_smale_complex(const MeshComplex& c, const Eigen::VectorX
   MorseSmaleComplex msc;
   DiscreteGradient g = discrete_gradient(c, vertex_ranks(f));
   msc.persistence_threshold = o.persistence * (f.maxCoeff() - f.minCoeff());
-  msc.n_pairs_cancelled = simplify_by_persistence(c, f, msc.persistence_threshold, g);
+  if (amplitude && amplitude->size() != f.size())
+    throw InvalidInput("extract-msc: the local amplitude has " + std::to_string(amplitude->size()) +
+                       " values for " + std::to_string(f.size()) + " vertices");
+  msc.n_pairs_cancelled = simplify_by_persistence(c, f, msc.persistence_threshold, g,
+                                                  o.local_persistence ? amplitude : nullptr);
   build_complex(c, g, msc);
   for (int round = 0; o.repair && round < 8; ++round) {
     const int repaired = repair_enclosed_extrema(c, g, msc);

@@ -102,8 +102,19 @@ bool cancel_pair(const MeshComplex& c, DiscreteGradient& g, int saddle, int star
   return true;
 }
 
+namespace {
+
+/// Persistences of the candidates divided by the local amplitude at their saddles.
+void make_relative(const MeshComplex& c, const Eigen::VectorXd& amplitude,
+                   std::vector<Candidate>& cand) {
+  for (Candidate& k : cand)
+    k.persistence /= std::max(amplitude(c.topo.E(k.saddle, 0)), amplitude(c.topo.E(k.saddle, 1)));
+}
+
+}  // namespace
+
 int simplify_by_persistence(const MeshComplex& c, const Eigen::VectorXd& f, double threshold,
-                            DiscreteGradient& g) {
+                            DiscreteGradient& g, const Eigen::VectorXd* amplitude) {
   int cancelled = 0;
   if (!(threshold > 0)) return 0;
   for (int round = 0; round < 1000; ++round) {
@@ -113,6 +124,7 @@ int simplify_by_persistence(const MeshComplex& c, const Eigen::VectorXd& f, doub
       minimum_candidates(c, f, g, s, cand);
       maximum_candidates(c, f, g, s, cand);
     }
+    if (amplitude) make_relative(c, *amplitude, cand);
     std::sort(cand.begin(), cand.end());
     // Within a round, a cancellation reroutes every path into its extremum: skip any candidate
     // that shares a saddle or an extremum with one already cancelled; the next round sees them.

@@ -60,6 +60,11 @@ struct MscOptions {
   /// with a single arc) by cancelling the enclosed extremum with that saddle. --repair /
   /// --no-repair
   bool repair = true;
+  /// Persistence relative to the local amplitude of f (a pair's persistence is divided by the
+  /// relative local amplitude at its saddle, see local_amplitude.hpp) instead of the global range
+  /// alone. --local-persistence / --global-persistence. Takes effect where the caller passes the
+  /// amplitude to morse_smale_complex.
+  bool local_persistence = true;
 };
 
 struct MorseSmaleComplex {
@@ -80,9 +85,12 @@ struct MorseSmaleComplex {
   std::vector<std::string> warnings;   ///< curve stretches where f does not behave, etc.
 };
 
-/// Computes the complex of f (#V) on the mesh complex (curves and corners included).
+/// Computes the complex of f (#V) on the mesh complex (curves and corners included). `amplitude`
+/// (#V, relative_local_amplitude) makes the persistence threshold local when
+/// options.local_persistence is set; without it the threshold is global.
 MorseSmaleComplex morse_smale_complex(const MeshComplex& complex, const Eigen::VectorXd& f,
-                                      const MscOptions& options);
+                                      const MscOptions& options,
+                                      const Eigen::VectorXd* amplitude = nullptr);
 
 // Steps, exposed for tests.
 
@@ -101,8 +109,10 @@ bool cancel_pair(const MeshComplex& c, DiscreteGradient& g, int saddle, int star
                  bool across_strata = false);
 
 /// Cancels pairs below `threshold` (absolute) in order of persistence, never touching corners and
-/// never pairing across strata (curve cells only with curve cells). Returns the number cancelled.
+/// never pairing across strata (curve cells only with curve cells). With `amplitude` (#V, in
+/// (0, 1]), a pair's persistence is divided by the larger amplitude at its saddle's two ends.
+/// Returns the number cancelled.
 int simplify_by_persistence(const MeshComplex& c, const Eigen::VectorXd& f, double threshold,
-                            DiscreteGradient& g);
+                            DiscreteGradient& g, const Eigen::VectorXd* amplitude = nullptr);
 
 }  // namespace specquad::msc
