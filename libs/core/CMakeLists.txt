@@ -4,7 +4,8 @@ add_library(specquad_core
   src/peak_memory.cpp
   src/log.cpp
   src/progress.cpp
-  src/stage_main.cpp)
+  src/stage_main.cpp
+  src/cli_checks.cpp)
 target_include_directories(specquad_core PUBLIC include)
 target_link_libraries(specquad_core PUBLIC CLI11::CLI11 ${CMAKE_DL_LIBS})
 target_compile_definitions(specquad_core PUBLIC SPECQUAD_VERSION="${PROJECT_VERSION}")

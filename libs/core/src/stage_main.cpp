@@ -42,8 +42,7 @@ void add_common_options(CLI::App& app) {
   app.set_version_flag("--version", std::string(SPECQUAD_VERSION));
 }
 
-int stage_main(CLI::App& app, int argc, char** argv, const std::function<void()>& body) {
-  const std::string program = app.get_name();
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -53,11 +52,14 @@ int stage_main(CLI::App& app, int argc, char** argv, const std::function<void()>
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "%s: error: %s (see --help)\n", program.c_str(), e.what());
+    std::fprintf(stderr, "%s: error: %s (see --help)\n", app.get_name().c_str(), e.what());
     return kExitBadInput;
   }
   set_verbosity(g_quiet ? Verbosity::Quiet : (g_verbose ? Verbosity::Verbose : Verbosity::Normal));
-  configure_blas_threads();
+  return std::nullopt;
+}
+
+int run_reporting_errors(const std::string& program, const std::function<void()>& body) {
   try {
     body();
     return kExitOk;
@@ -68,6 +70,12 @@ int stage_main(CLI::App& app, int argc, char** argv, const std::function<void()>
     std::fprintf(stderr, "%s: error: %s\n", program.c_str(), e.what());
     return exit_code_for(e);
   }
+}
+
+int stage_main(CLI::App& app, int argc, char** argv, const std::function<void()>& body) {
+  if (const std::optional<int> status = parse_command_line(app, argc, argv)) return *status;
+  configure_blas_threads();
+  return run_reporting_errors(app.get_name(), body);
 }
 
 std::string command_line(int argc, char** argv) {

@@ -3,6 +3,7 @@
 // exceptions to one error line and an exit status (errors.hpp).
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -12,9 +13,18 @@ namespace specquad {
 /// Adds the options every executable has (--quiet, --verbose, --version) to `app`.
 void add_common_options(CLI::App& app);
 
-/// Parses argv with `app`, applies the common options, runs `body`, and returns the exit status.
-/// Any exception becomes one line "<program>: error: <message>" on stderr and status 2/3/4
-/// (errors.hpp); a command-line error names the option and the allowed values, status 2.
+/// Parses argv with `app` and applies the common options. Returns the exit status if the program
+/// is done: 0 after --help or --version, 2 after one line "<program>: error: <message> (see
+/// --help)" on stderr for a command-line error (CLI11's messages name the option and, for a
+/// range check, the allowed values); nothing if it should go on.
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv);
+
+/// Runs `body` and returns its exit status: 0, or for an exception one line "<program>: error:
+/// <message>" on stderr and 2/3/4 (errors.hpp; 3 for out of memory).
+int run_reporting_errors(const std::string& program, const std::function<void()>& body);
+
+/// parse_command_line, then OpenBLAS on one thread (unless OPENBLAS_NUM_THREADS is set), then
+/// run_reporting_errors(body); returns the exit status. Every stage's main is this one call.
 int stage_main(CLI::App& app, int argc, char** argv, const std::function<void()>& body);
 
 /// The command line as one shell-quoted string (for manifests).
