@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "prep_state.hpp"
+#include "specquad/core/cli_checks.hpp"
 #include "specquad/core/log.hpp"
 #include "specquad/core/stage_main.hpp"
 #include "specquad/features/feature_graph.hpp"
@@ -22,42 +23,58 @@ void add_options(CLI::App& app, Paths& p, prep::PrepOptions& o) {
       ->required();
   app.add_option("--out", p.out, "Output state directory (written atomically)")->required();
   app.add_option("--features", p.features,
-                 "Extra feature edges: lines 'i j' of 0-based input vertex indices, '#' comments");
+                 "Extra feature edges: lines 'i j' of 0-based input vertex indices, '#' comments "
+                 "(default: none)");
   app.add_option("--feature-angle", o.feature_angle,
                  "Sharp-edge threshold: angle between adjacent face normals, degrees; 0 disables")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(cli::closed_open(0.0, 180.0, "degrees"));
   app.add_option("--corner-angle", o.corner_angle,
                  "A curve vertex turning by more than this is a corner, degrees")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(cli::open(0.0, 180.0, "degrees"));
   app.add_option("--min-fragment-length", o.min_fragment_length,
-                 "Drop isolated feature fragments shorter than this, normalised units ([-1,1]^3)")
-      ->capture_default_str();
+                 "Drop isolated feature fragments shorter than this, normalised units (the mesh "
+                 "scaled into [-1,1]^3, largest half-extent 1)")
+      ->capture_default_str()
+      ->check(cli::non_negative("normalised units"));
   app.add_option("--min-feature-quads", o.min_feature_quads,
                  "Drop feature curves that end inside the surface, and isolated groups of them, "
                  "shorter than this many local quad edges (pi/sqrt(-lambda r)); 0 keeps them")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 100.0));
+      ->check(cli::closed(0.0, 100.0, "quad edges"));
   app.add_option("--density", o.density,
                  "Density r (quad edge ~ 1/sqrt(r)): uniform | file:PATH | "
-                 "featuredist:ALPHA[,SIGMA] (r = 1 + ALPHA exp(-d/SIGMA), SIGMA default 0.1) | "
-                 "sizing:PATH (target edge length h per vertex, r = 1/h^2)")
+                 "featuredist:ALPHA[,SIGMA] (r = 1 + ALPHA exp(-d/SIGMA), d the geodesic distance "
+                 "to the nearest curve and SIGMA in normalised units, SIGMA default 0.1) | "
+                 "sizing:PATH (target edge length h per vertex, r = 1/h^2; any unit, only ratios "
+                 "matter: r is scaled to min 1)")
       ->capture_default_str();
   app.add_option("--lambda", o.lambda,
-                 "Wave number lambda (negative); quad edge ~ pi/sqrt(-lambda r)");
+                 "Wave number lambda (negative, on the normalised surface); quad edge ~ "
+                 "pi/sqrt(-lambda r) normalised units. Default: from --target-quads")
+      ->check(cli::negative());
   app.add_option("--target-quads", o.target_quads,
                  "Target quad count N instead of --lambda: lambda = -N pi^2 / integral(r dA). "
-                 "Default when neither is given: input faces / 25, clamped to [50, 50000]");
+                 "Default when neither is given: input faces / 25, clamped to [50, 50000]")
+      ->check(cli::at_least(1.0, "quads"));
   app.add_option(
          "--refine", o.refine,
          "auto: split edges longer than mu*pi/sqrt(-lambda r) (longest-edge bisection); none")
-      ->capture_default_str();
-  app.add_option("--refine-mu", o.refine_mu, "mu of the refinement threshold")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "none"}));
+  app.add_option("--refine-mu", o.refine_mu,
+                 "mu of the refinement threshold: the longest edge kept, as a fraction of the "
+                 "target quad edge pi/sqrt(-lambda r)")
+      ->capture_default_str()
+      ->check(cli::open_closed(0.0, 10.0));
   app.add_option("--max-vertices", o.max_vertices, "Refuse to refine beyond this many vertices")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(cli::at_least(3.0, "vertices"));
   app.add_flag("--repair", o.repair,
                "Repair what can be repaired without guessing: merge coincident vertices, drop "
-               "degenerate and duplicate faces, orient consistently (listed in the manifest)");
+               "degenerate and duplicate faces, orient consistently (listed in the manifest; "
+               "default off)");
 }
 
 void print_summary(const store::Json& m) {

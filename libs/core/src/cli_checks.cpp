@@ -56,7 +56,9 @@ CLI::Validator in(const Interval& interval) {
     if (!interval.contains(x)) return value + " is out of range: must be " + interval.text();
     return "";
   };
-  return CLI::Validator(check, interval.text());
+  Interval bare = interval;  // the help's type column stays short; the option's text has the unit
+  bare.unit.clear();
+  return CLI::Validator(check, bare.text());
 }
 
 CLI::Validator closed(double lo, double hi, const std::string& unit) {

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "specquad/core/cli_checks.hpp"
 
 namespace cli = specquad::cli;
@@ -25,7 +27,8 @@ TEST_CASE("an interval's text names its ends, whether they are included, and the
   CHECK(cli::Interval{0, 180, true, false, "degrees"}.text() == "in [0, 180) degrees");
   CHECK(cli::Interval{0, 10, false, true, ""}.text() == "in (0, 10]");
   CHECK(cli::positive().get_description() == "> 0");
-  CHECK(cli::at_least(3, "vertices").get_description() == ">= 3 vertices");
+  CHECK(cli::at_least(3, "vertices").get_description() == ">= 3");
+  CHECK(cli::Interval{3, INFINITY, true, false, "vertices"}.text() == ">= 3 vertices");
   CHECK(cli::negative().get_description() == "< 0");
   CHECK(cli::non_negative().get_description() == ">= 0");
 }

@@ -1,7 +1,7 @@
 #pragma once
 // Range checks for numeric command-line options (CLI11 validators) whose help and error text name
-// the allowed range and its unit, e.g. in --help
-//   --feature-angle FLOAT:in [0, 180) degrees=30
+// the allowed range (and, in the error, its unit), e.g. in --help
+//   --feature-angle FLOAT:in [0, 180)=30
 // and, for a value outside it, the one-line error (stage_main.hpp)
 //   prep-features: error: --feature-angle: 200 is out of range: must be in [0, 180) degrees
 // CLI11's own CLI::PositiveNumber and CLI::NonNegativeNumber print DBL_MAX in full instead.
@@ -28,7 +28,8 @@ struct Interval {
 };
 
 /// The validator of an interval: accepts a number inside it, rejects anything else with
-/// "<value> is out of range: must be <interval text>" (or "... is not a number").
+/// "<value> is out of range: must be <interval text>" (or "... is not a number"). Its
+/// description (the help's type column) is the interval without the unit.
 CLI::Validator in(const Interval& interval);
 
 /// [lo, hi].
