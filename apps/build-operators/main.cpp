@@ -1,11 +1,10 @@
 // build-operators: prep state -> ops state (L_r, mass, frames, derivative stencils, B and C).
 // See PIPELINE.md ("Stages") and docs/DESIGN.md ("The ops state").
 
-#include <map>
-
 #include <CLI/CLI.hpp>
 
 #include "ops_state.hpp"
+#include "specquad/core/cli_checks.hpp"
 #include "specquad/core/log.hpp"
 #include "specquad/core/stage_main.hpp"
 
@@ -20,37 +19,41 @@ struct Paths {
 void add_options(CLI::App& app, Paths& p, operators::OperatorOptions& o) {
   app.add_option("--in", p.in, "Input prep state (from prep-features)")->required();
   app.add_option("--out", p.out, "Output ops state directory (written atomically)")->required();
-  static const std::map<std::string, operators::MassLumping> lumpings{
-      {"voronoi", operators::MassLumping::Voronoi},
-      {"barycentric", operators::MassLumping::Barycentric}};
-  app.add_option("--mass", o.mass,
-                 "Lumped vertex areas of L_r: voronoi (mixed Voronoi areas, Meyer et al. 2002) or "
-                 "barycentric (A_i / 3, eq. 8 literally)")
-      ->transform(CLI::CheckedTransformer(lumpings, CLI::ignore_case))
+  // transform, not check: IsMember rewrites "Voronoi" to "voronoi", which check() would discard.
+  app.add_option_function<std::string>(
+         "--mass",
+         [&o](const std::string& name) {
+           o.mass = name == "barycentric" ? operators::MassLumping::Barycentric
+                                          : operators::MassLumping::Voronoi;
+         },
+         "Lumped vertex areas of L_r: voronoi (mixed Voronoi areas, Meyer et al. 2002) or "
+         "barycentric (A_i / 3, eq. 8 literally)")
+      ->transform(CLI::IsMember({"voronoi", "barycentric"}, CLI::ignore_case))
       ->default_str("voronoi");
   app.add_option("--max-stencil-condition", o.stencil.max_condition,
                  "Refit a vertex's quadratic on one more ring when the condition number of its "
-                 "scaled design matrix exceeds this")
+                 "scaled design matrix (dimensionless) exceeds this")
       ->capture_default_str()
-      ->check(CLI::Range(1.0, 1e12));
+      ->check(cli::closed(1.0, 1e12));
   app.add_option("--max-stencil-rings", o.stencil.max_rings,
-                 "Largest neighbourhood (in rings) a stencil may grow to")
+                 "Largest neighbourhood a stencil may grow to, in rings of vertices around it")
       ->capture_default_str()
-      ->check(CLI::Range(2, 8));
+      ->check(cli::closed(2, 8, "rings"));
   app.add_option("--curve-fit-degree", o.stencil.curve_fit_degree,
                  "Degree of the polynomial fitted at curve vertices for the constraint rows "
                  "(2 = the paper's quadratic; 4 cuts the one-sided truncation error)")
       ->capture_default_str()
-      ->check(CLI::Range(2, 4));
+      ->check(cli::closed(2, 4));
   app.add_option("--curve-fit-points", o.stencil.curve_fit_points,
-                 "Grow a curve vertex's neighbourhood until it has this many points (degree > 2)")
+                 "Grow a curve vertex's neighbourhood until it has this many points (vertices; "
+                 "for degree > 2)")
       ->capture_default_str()
-      ->check(CLI::Range(6, 200));
+      ->check(cli::closed(6, 200, "points"));
   app.add_option("--dependence-tolerance", o.constraints.dependence_tolerance,
                  "Drop a constraint row whose unit-normalised distance to the span of the rows "
-                 "kept before it is below this")
+                 "kept before it (dimensionless) is at most this")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 0.5));
+      ->check(cli::closed(0.0, 0.5));
 }
 
 void run(const Paths& p, const operators::OperatorOptions& o, const std::string& command) {
