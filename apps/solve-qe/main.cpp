@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "qe_state.hpp"
+#include "specquad/core/cli_checks.hpp"
 #include "specquad/core/log.hpp"
 #include "specquad/core/stage_main.hpp"
 
@@ -29,8 +30,9 @@ void add_options(CLI::App& app, Paths& p, Flags& f, qe::QeOptions& o) {
   app.add_option("--in", p.in, "Input ops state (from build-operators)")->required();
   app.add_option("--out", p.out, "Output qe state directory (written atomically)")->required();
   app.add_option("--lambda", f.lambda,
-                 "Wave number lambda (negative); default: the ops state's metrics.lambda (from "
-                 "prep-features)");
+                 "Wave number lambda (negative, on the normalised surface); default: the ops "
+                 "state's metrics.lambda (from prep-features)")
+      ->check(cli::negative());
   app.add_option("--solver", f.solver,
                  "al-cholmod: one supernodal Cholesky of H + rho B^T B and CG on the "
                  "multipliers (fast, exact); kkt-umfpack: the paper's KKT system with UMFPACK "
@@ -44,13 +46,14 @@ void add_options(CLI::App& app, Paths& p, Flags& f, qe::QeOptions& o) {
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "constrained", "eigen"}));
   app.add_option("--tolerance", o.tolerance,
-                 "al-cholmod stops when max|Bf - C| <= tolerance * max|C| (or at the rounding "
-                 "error of computing Bf)")
+                 "al-cholmod stops when max|Bf - C| <= tolerance * max|C| (a fraction of max|C|; "
+                 "or at the rounding error of computing Bf)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  app.add_option("--max-iterations", o.max_iterations, "CG iterations al-cholmod may take in all")
+      ->check(cli::positive());
+  app.add_option("--max-iterations", o.max_iterations,
+                 "CG iterations al-cholmod may take in all (every refinement round)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 1000000));
+      ->check(cli::closed(1, 1000000, "iterations"));
 }
 
 std::string number(double x) {

@@ -10,9 +10,11 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+/// "0.25", "1e-12", "1000000" (whole numbers below 1e9 in full), "1e+12".
 std::string number(double x) {
   char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%g", x);
+  const bool whole = x == std::floor(x) && std::abs(x) < 1e9;
+  std::snprintf(buffer, sizeof buffer, whole ? "%.0f" : "%g", x);
   return buffer;
 }
 

@@ -31,6 +31,8 @@ TEST_CASE("an interval's text names its ends, whether they are included, and the
   CHECK(cli::Interval{3, INFINITY, true, false, "vertices"}.text() == ">= 3 vertices");
   CHECK(cli::negative().get_description() == "< 0");
   CHECK(cli::non_negative().get_description() == ">= 0");
+  CHECK(cli::closed(1, 1000000).get_description() == "in [1, 1000000]");
+  CHECK(cli::closed(1e-12, 1e12).get_description() == "in [1e-12, 1e+12]");
 }
 
 TEST_CASE("a range check accepts the interval and names the range otherwise", "[core]") {
