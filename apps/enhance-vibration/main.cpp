@@ -6,6 +6,7 @@
 
 #include <cstdio>
 
+#include "specquad/core/cli_checks.hpp"
 #include "specquad/core/errors.hpp"
 #include "specquad/core/log.hpp"
 #include "specquad/core/progress.hpp"
@@ -173,10 +174,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1000));
   app.add_option("--omega", options.omega, "Weight of the amplitude-imbalance term")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::non_negative());
   app.add_option("--xi", options.xi, "Weight of the constraint penalty")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(cli::non_negative());
   app.add_option("--step-tolerance", options.step_tolerance,
                  "Relative residual at which a Gauss-Newton step solved by conjugate gradients on "
                  "the last CHOLMOD factorisation is accepted (the factor is renewed when CG needs "
