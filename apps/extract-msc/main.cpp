@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "msc_state.hpp"
+#include "specquad/core/cli_checks.hpp"
 #include "specquad/core/log.hpp"
 #include "specquad/core/stage_main.hpp"
 #include "specquad/msc/local_amplitude.hpp"
@@ -79,7 +80,7 @@ int main(int argc, char** argv) {
                  "Cancel min-saddle and saddle-max pairs whose persistence is below this "
                  "fraction of the range of f (corners are never cancelled)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(cli::closed(0.0, 1.0, "(a fraction of the range of f)"));
   app.add_flag("--local-persistence,!--global-persistence", options.local_persistence,
                "Measure persistence against the range of f near the pair (its largest |f| within "
                "one wavelength, relative to the largest anywhere, at least 0.05) instead of the "

@@ -9,6 +9,7 @@
 
 #include "display_mesh.hpp"
 #include "scenes.hpp"
+#include "specquad/core/cli_checks.hpp"
 #include "specquad/core/errors.hpp"
 #include "specquad/core/log.hpp"
 #include "specquad/core/phase_timer.hpp"
@@ -154,7 +155,7 @@ int main(int argc, char** argv) {
                  "automatically when the "
                  "framebuffer would exceed 16 million samples)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 4));
+      ->check(cli::closed(1, 4, "samples per pixel along each axis"));
   add_common_options(app);
   return stage_main(app, argc, argv, [&] { run(a); });
 }

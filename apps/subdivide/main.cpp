@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "specquad/core/cli_checks.hpp"
 #include "specquad/core/errors.hpp"
 #include "specquad/core/log.hpp"
 #include "specquad/core/stage_main.hpp"
@@ -134,15 +135,16 @@ int main(int argc, char** argv) {
   app.add_option("--in", o.in, "Input param state (param-relax)")->required();
   app.add_option("--out", o.out, "Output quad state directory (written atomically)")->required();
   app.add_option("--resample", o.resample,
-                 "Sample each cell's parameterisation on an N x N grid (N^2 quads per cell; "
-                 "default 1: one quad per cell)")
-      ->check(CLI::Range(0, 64));
+                 "Sample each cell's parameterisation on an N x N grid: N quads along each cell "
+                 "side, N^2 per cell (1: one quad per cell; 0 is the same as 1)")
+      ->default_str("1")
+      ->check(cli::closed(0, 64, "quads per cell side"));
   app.add_option("--levels", o.levels,
                  "Catmull-Clark levels after resampling (4^K quads per quad), with crease rules on "
                  "boundary and feature curves and every new vertex projected onto the input "
                  "surface (curve vertices onto their curve)")
       ->capture_default_str()
-      ->check(CLI::Range(0, 6));
+      ->check(cli::closed(0, 6, "levels"));
   app.add_flag("--untangle,!--no-untangle", o.untangle,
                "Move vertices of quads with scaled Jacobian below 0.3 towards the parallelogram "
                "point, projected back onto the input (curve vertices along their curve, corners "
