@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <vector>
 
 #include "specquad/core/errors.hpp"
 #include "specquad/core/log.hpp"
@@ -34,6 +35,14 @@ void configure_blas_threads() {
     set(1);
 }
 
+/// CLI11 checks required options before it complains about unknown ones, so "solve-qe --bogus"
+/// would say "--in is required": an argument nothing took is named first.
+std::string parse_error_message(CLI::App& app, const CLI::ParseError& e) {
+  const std::vector<std::string> extras = app.remaining(true);
+  if (extras.empty() || dynamic_cast<const CLI::ExtrasError*>(&e)) return e.what();
+  return CLI::ExtrasError(extras).what();
+}
+
 }  // namespace
 
 void add_common_options(CLI::App& app) {
@@ -52,7 +61,8 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "%s: error: %s (see --help)\n", app.get_name().c_str(), e.what());
+    std::fprintf(stderr, "%s: error: %s (see --help)\n", app.get_name().c_str(),
+                 parse_error_message(app, e).c_str());
     return kExitBadInput;
   }
   set_verbosity(g_quiet ? Verbosity::Quiet : (g_verbose ? Verbosity::Verbose : Verbosity::Normal));
