@@ -77,9 +77,18 @@ void print_summary(const store::Json& m) {
              number(m["solve_seconds"].get<double>()) + " s, BLAS " + m["blas"].get<std::string>());
 }
 
+/// A factorisation estimated to take longer than this (from its symbolic analysis) gets a line
+/// before it starts, e.g. "solve-qe: factorising K = H + rho B^T B (rho 1e+05), 139340 x 139340,
+/// by CHOLMOD supernodal Cholesky: 17 GFlop, about 1.2 s"; --quiet drops it.
+constexpr double kAnnouncedSeconds = 1.0;
+
 void run(const Paths& p, const Flags& f, qe::QeOptions o, const std::string& command) {
   o.solver = qe::parse_solver(f.solver);
   o.mode = qe::parse_mode(f.mode);
+  o.before_factorisation = [](const qe::FactorisationPlan& plan) {
+    if (plan.estimated_seconds() > kAnnouncedSeconds)
+      log_info("solve-qe: factorising " + plan.summary());
+  };
   PhaseTimer timer("solve-qe");
   timer.start("read ops state");
   const store::StateReader ops(p.in);

@@ -197,12 +197,16 @@ class SchurSolver {
 /// constraints' null space); returns that rho, and G. The first attempt also does the symbolic
 /// analysis (every G has the same pattern). Throws SolverError if none works: then H
 /// itself is singular on the null space of B.
-double factorize_augmented(CholmodFactor& chol, const ScaledProblem& sp, SparseMatrix& G) {
+double factorize_augmented(CholmodFactor& chol, const ScaledProblem& sp, SparseMatrix& G,
+                           const FactorisationHook& hook) {
   std::string failure;
   for (double rho : kPenalties) {
     G = stacked(sp.A, sp.B, rho);
+    const std::string label = "K = H + rho B^T B (rho " + short_number(rho) + ")";
+    if (rho == kPenalties[0]) chol.analyze_normal(G);  // what factorize_normal would do first
+    announce(hook, chol, label, FactorisationPlan::Kernel::CholmodSupernodal);
     try {
-      chol.factorize_normal(G, "K = H + rho B^T B (rho " + short_number(rho) + ")");
+      chol.factorize_normal(G, label);
       return rho;
     } catch (const SolverError& e) {
       failure = e.what();
@@ -215,12 +219,13 @@ double factorize_augmented(CholmodFactor& chol, const ScaledProblem& sp, SparseM
 
 }  // namespace
 
-QeResult solve_augmented_cholmod(const ScaledProblem& sp, double target, int max_iterations) {
+QeResult solve_augmented_cholmod(const ScaledProblem& sp, double target, int max_iterations,
+                                 const FactorisationHook& hook) {
   QeResult result;
   auto start = std::chrono::steady_clock::now();
   CholmodFactor chol(CholmodFactor::Method::SupernodalLLT, CholmodFactor::Ordering::Amd);
   SparseMatrix G;
-  const double rho = factorize_augmented(chol, sp, G);
+  const double rho = factorize_augmented(chol, sp, G, hook);
   result.penalty = rho;
   result.factor_seconds = seconds_since(start);
   result.factor_nnz = chol.factor_nnz();

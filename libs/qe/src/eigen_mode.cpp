@@ -31,8 +31,11 @@ class ShiftInvertOp {
  public:
   using Scalar = double;
 
-  ShiftInvertOp(const SparseMatrix& W, const Eigen::VectorXd& mass)
-      : minus_w_(to_csc(-W)), mass_(mass), factor_(CholmodFactor::Method::SimplicialLDLT) {}
+  ShiftInvertOp(const SparseMatrix& W, const Eigen::VectorXd& mass, const FactorisationHook& hook)
+      : minus_w_(to_csc(-W)),
+        mass_(mass),
+        factor_(CholmodFactor::Method::SimplicialLDLT),
+        hook_(hook) {}
 
   Eigen::Index rows() const { return minus_w_.rows(); }
   Eigen::Index cols() const { return minus_w_.rows(); }
@@ -68,13 +71,21 @@ class ShiftInvertOp {
     CscMatrix shifted = minus_w_;
     for (Eigen::Index j = 0; j < shifted.cols(); ++j) shifted.coeffRef(j, j) -= sigma * mass_[j];
     shifted.makeCompressed();
-    factor_.factorize(shifted, "A - sigma M = -W + lambda M");
+    const std::string label = "A - sigma M = -W + lambda M";
+    if (!analysed_) {  // what factorize would do first
+      factor_.analyze(shifted);
+      analysed_ = true;
+    }
+    announce(hook_, factor_, label, FactorisationPlan::Kernel::CholmodSimplicial);
+    factor_.factorize(shifted, label);
     factorised_shift_ = sigma;
   }
 
   CscMatrix minus_w_;
   Eigen::VectorXd mass_;
   CholmodFactor factor_;
+  const FactorisationHook& hook_;
+  bool analysed_ = false;
   double factor_seconds_ = 0.0;
   double factorised_shift_ = std::numeric_limits<double>::quiet_NaN();
 };
@@ -107,10 +118,10 @@ Eigen::VectorXd normalised(Eigen::VectorXd f, const Eigen::VectorXd& mass) {
 
 }  // namespace
 
-QeResult solve_eigen_mode(const QeProblem& problem) {
+QeResult solve_eigen_mode(const QeProblem& problem, const FactorisationHook& hook) {
   QeResult result;
   const Eigen::Index n = problem.W.rows();
-  ShiftInvertOp op(problem.W, problem.mass);
+  ShiftInvertOp op(problem.W, problem.mass, hook);
   const auto start = std::chrono::steady_clock::now();
   const double sigma = op.prepare(-problem.lambda);
   MassOp mass_op(problem.mass);

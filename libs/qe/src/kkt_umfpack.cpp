@@ -65,7 +65,7 @@ const char* kKktAdvice =
 
 }  // namespace
 
-QeResult solve_kkt_umfpack(const ScaledProblem& sp, double target) {
+QeResult solve_kkt_umfpack(const ScaledProblem& sp, double target, const FactorisationHook& hook) {
   QeResult result;
   auto start = std::chrono::steady_clock::now();
   SparseMatrix H = SparseMatrix(sp.A.transpose()) * sp.A;
@@ -87,6 +87,9 @@ QeResult solve_kkt_umfpack(const ScaledProblem& sp, double target) {
   if (status != UMFPACK_OK)
     throw SolverError("UMFPACK symbolic analysis of the " + std::to_string(size) + " x " +
                       std::to_string(size) + " KKT matrix failed: " + umfpack_status_text(status));
+  if (hook)
+    hook(FactorisationPlan{"the KKT matrix [H B^T; B 0]", FactorisationPlan::Kernel::UmfpackLu,
+                           size, info[UMFPACK_FLOPS_ESTIMATE]});
   status = umfpack_dl_numeric(p, i, x, objects.symbolic, &objects.numeric, control, info);
   result.rcond = info[UMFPACK_RCOND];
   if (status == UMFPACK_WARNING_singular_matrix)

@@ -2,6 +2,7 @@
 // Internals shared by the QE solvers (not installed; libs/qe/src only).
 
 #include <chrono>
+#include <functional>
 #include <string>
 
 #include "specquad/qe/cholmod_factor.hpp"
@@ -36,14 +37,22 @@ double qe_energy(const SparseMatrix& L, double lambda, const Eigen::VectorXd& f)
 /// A symmetric row-major matrix as CHOLMOD's column-major input (same entries).
 CscMatrix to_csc(const SparseMatrix& symmetric);
 
+/// QeOptions::before_factorisation (may be empty).
+using FactorisationHook = std::function<void(const FactorisationPlan&)>;
+
+/// Calls `hook`, if set, with the plan of the numeric factorisation `chol` has analysed.
+void announce(const FactorisationHook& hook, const CholmodFactor& chol, const std::string& matrix,
+              FactorisationPlan::Kernel kernel);
+
 /// The constrained solvers on the scaled problem. They return g (f = column_scale .* g) with
 /// iterations, timings, factor_nnz and rcond filled; energy and residual are the caller's.
 /// `target` bounds max_i row_norm_i |(B g - C)_i| = max|B f - C| in the caller's units.
-QeResult solve_kkt_umfpack(const ScaledProblem& sp, double target);
-QeResult solve_augmented_cholmod(const ScaledProblem& sp, double target, int max_iterations);
+QeResult solve_kkt_umfpack(const ScaledProblem& sp, double target, const FactorisationHook& hook);
+QeResult solve_augmented_cholmod(const ScaledProblem& sp, double target, int max_iterations,
+                                 const FactorisationHook& hook);
 
 /// The eigen mode: the eigenpair of W f = mu M f with mu nearest lambda (f, eigenvalue, timings).
-QeResult solve_eigen_mode(const QeProblem& problem);
+QeResult solve_eigen_mode(const QeProblem& problem, const FactorisationHook& hook);
 
 /// Seconds since `start`.
 inline double seconds_since(std::chrono::steady_clock::time_point start) {

@@ -12,6 +12,24 @@
 namespace specquad::qe {
 namespace {
 
+/// Rates of the numeric factorisations (FactorisationPlan::estimated_seconds): flops from the
+/// symbolic analysis over seconds of the numeric factorisation alone, measured with OpenBLAS
+/// 0.3.21 on one thread (the stages' default) on a 2-core Xeon VM, the examples' ops states
+/// (prep-features with each model.mk's parameters):
+///   CHOLMOD supernodal, al-cholmod's K:  square 16k vertices 0.71 GFlop in 0.11 s (6.6 GFlop/s),
+///     fandisk 49k 8.6 GFlop in 0.53-0.55 s (16), block 63k 14.7 GFlop 0.78 s (19), bunny 82k
+///     9.9 GFlop 0.67 s (15), beetle 139k 16.8 GFlop 1.21-1.33 s (13-14): 14 GFlop/s taken,
+///     the large meshes' lower end (small supernodes on small meshes run slower but take < 0.2 s).
+///   CHOLMOD simplicial LDL^T, the eigen mode (icospheres 41k and 164k vertices): 0.63 GFlop in
+///     0.37 s and 5.8 GFlop in 3.4 s, 1.7 GFlop/s both.
+///   UMFPACK LU of the KKT matrix: its symbolic flop count is an upper bound, 34x (square) to 84x
+///     (beetle) the flops the numeric factorisation does (which runs at 7-17 GFlop/s), so the
+///     rate is per estimated flop: 0.24e12 (square, 0.16 s), 0.76e12 (fandisk, 0.97 s), 1.0-1.2e12
+///     (block 1.48 s, bunny 1.27 s, beetle 1.93 s): 1e12 taken.
+constexpr double kSupernodalFlopsPerSecond = 14e9;
+constexpr double kSimplicialFlopsPerSecond = 1.7e9;
+constexpr double kUmfpackFlopsPerSecond = 1e12;
+
 std::string shape(const SparseMatrix& m) {
   return std::to_string(m.rows()) + " x " + std::to_string(m.cols());
 }
@@ -137,7 +155,7 @@ QeResult solve_quasi_eigenfunction(const QeProblem& problem, const QeOptions& op
   QeResult result;
   if (mode == Mode::Eigen) {
     validate_eigen(problem);
-    result = detail::solve_eigen_mode(problem);
+    result = detail::solve_eigen_mode(problem, options.before_factorisation);
   } else {
     validate_constrained(problem);
     const auto start = std::chrono::steady_clock::now();
@@ -146,8 +164,9 @@ QeResult solve_quasi_eigenfunction(const QeProblem& problem, const QeOptions& op
     const double prepare_seconds = detail::seconds_since(start);
     const double target = options.tolerance * problem.C.cwiseAbs().maxCoeff();
     result = options.solver == Solver::KktUmfpack
-                 ? detail::solve_kkt_umfpack(sp, target)
-                 : detail::solve_augmented_cholmod(sp, target, options.max_iterations);
+                 ? detail::solve_kkt_umfpack(sp, target, options.before_factorisation)
+                 : detail::solve_augmented_cholmod(sp, target, options.max_iterations,
+                                                   options.before_factorisation);
     result.f = sp.column_scale.cwiseProduct(result.f);
     result.assemble_seconds += prepare_seconds;
     result.constraint_residual_max =
@@ -160,7 +179,43 @@ QeResult solve_quasi_eigenfunction(const QeProblem& problem, const QeOptions& op
   return result;
 }
 
+std::string FactorisationPlan::kernel_name() const {
+  switch (kernel) {
+    case Kernel::CholmodSupernodal:
+      return "CHOLMOD supernodal Cholesky";
+    case Kernel::CholmodSimplicial:
+      return "CHOLMOD simplicial LDL^T";
+    case Kernel::UmfpackLu:
+      return "UMFPACK LU";
+  }
+  return "?";
+}
+
+double FactorisationPlan::estimated_seconds() const {
+  double rate = kSupernodalFlopsPerSecond;
+  if (kernel == Kernel::CholmodSimplicial) rate = kSimplicialFlopsPerSecond;
+  if (kernel == Kernel::UmfpackLu) rate = kUmfpackFlopsPerSecond;
+  return flops / rate;
+}
+
+std::string FactorisationPlan::summary() const {
+  const auto rounded = [](double x) {  // "1.2", "17", "1977"
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, x < 10 ? "%.2g" : "%.0f", x);
+    return std::string(buffer);
+  };
+  const std::string n = std::to_string(rows);
+  return matrix + ", " + n + " x " + n + ", by " + kernel_name() + ": " +
+         (kernel == Kernel::UmfpackLu ? "at most " : "") + rounded(flops / 1e9) + " GFlop, about " +
+         rounded(estimated_seconds()) + " s";
+}
+
 namespace detail {
+
+void announce(const FactorisationHook& hook, const CholmodFactor& chol, const std::string& matrix,
+              FactorisationPlan::Kernel kernel) {
+  if (hook) hook(FactorisationPlan{matrix, kernel, chol.rows(), chol.factor_flops()});
+}
 
 ScaledProblem equilibrate(const SparseMatrix& L, double lambda, const SparseMatrix& B,
                           const Eigen::VectorXd& C) {

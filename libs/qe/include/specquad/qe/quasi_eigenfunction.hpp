@@ -13,6 +13,7 @@
 // system. See src/augmented_cholmod.cpp for the derivation and the measurements behind them.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include <Eigen/Core>
@@ -32,6 +33,31 @@ Solver parse_solver(const std::string& name);
 std::string mode_name(Mode m);
 Mode parse_mode(const std::string& name);
 
+/// A numeric factorisation about to start, as its symbolic analysis sees it: what
+/// QeOptions::before_factorisation is told, so that the caller can say what is coming and how long
+/// it may take (solve-qe prints a line when that is more than a second).
+struct FactorisationPlan {
+  enum class Kernel {
+    CholmodSupernodal,  ///< al-cholmod's K: supernodal Cholesky, BLAS-3 on the supernodes
+    CholmodSimplicial,  ///< the eigen mode's A - sigma M: simplicial LDL^T, no BLAS
+    UmfpackLu,          ///< kkt-umfpack's KKT matrix: multifrontal LU, BLAS-3 on the fronts
+  };
+  std::string matrix;  ///< what is factorised ("K = H + rho B^T B (rho 1e+05)")
+  Kernel kernel = Kernel::CholmodSupernodal;
+  std::int64_t rows = 0;  ///< n of the n x n matrix
+  double flops = 0.0;     ///< floating-point operations, from the symbolic analysis (UMFPACK:
+                          ///< its estimate, an upper bound)
+
+  /// "CHOLMOD supernodal Cholesky", "CHOLMOD simplicial LDL^T", "UMFPACK LU".
+  std::string kernel_name() const;
+  /// flops at the kernel's rate measured on the examples with one OpenBLAS thread
+  /// (quasi_eigenfunction.cpp); a machine twice as fast takes half. Seconds.
+  double estimated_seconds() const;
+  /// "K = H + rho B^T B (rho 1e+05), 139340 x 139340, by CHOLMOD supernodal Cholesky: 17 GFlop,
+  /// about 1.2 s" (UMFPACK: "at most N GFlop").
+  std::string summary() const;
+};
+
 /// Options of solve-qe; each field is a flag of the same name and a manifest parameter.
 struct QeOptions {
   Solver solver = Solver::AugmentedCholmod;  ///< --solver
@@ -40,6 +66,9 @@ struct QeOptions {
   /// at the rounding error of computing B f (32 eps max_i sum_j |B_ij f_j|), if that is larger.
   double tolerance = 1e-12;
   int max_iterations = 200;  ///< --max-iterations: CG iterations of al-cholmod, in all rounds
+  /// Called before every numeric factorisation, after its symbolic analysis (progress lines in
+  /// the app; not a parameter); may be empty.
+  std::function<void(const FactorisationPlan&)> before_factorisation;
 };
 
 /// The problem. L is #V x #V (L_r, not symmetric), B is #B x #V, C has #B entries.
