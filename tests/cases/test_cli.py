@@ -39,6 +39,7 @@ OPTIONS = {
     },
     "extract-msc": {
         "--in": None, "--out": None, "--persistence": "fraction of the range of f",
+        "--local-persistence": "wavelength", "--global-persistence": "wavelength",
         "--repair": None, "--no-repair": None,
     },
     "param-relax": {"--in": None, "--out": None, "--relax": None, "--no-relax": None},
