@@ -118,7 +118,12 @@ Eigen::VectorXd normalised(Eigen::VectorXd f, const Eigen::VectorXd& mass) {
 
 }  // namespace
 
-QeResult solve_eigen_mode(const QeProblem& problem, const FactorisationHook& hook) {
+/// Runs the restarts in chunks of this many, so that a long search can report progress (each chunk
+/// rebuilds the Lanczos basis from its current first vector: a few extra operator applications).
+constexpr int kEigenProgressRestarts = 50;
+
+QeResult solve_eigen_mode(const QeProblem& problem, const FactorisationHook& hook,
+                          const EigenProgress& progress) {
   QeResult result;
   const Eigen::Index n = problem.W.rows();
   ShiftInvertOp op(problem.W, problem.mass, hook);
@@ -131,8 +136,17 @@ QeResult solve_eigen_mode(const QeProblem& problem, const FactorisationHook& hoo
   Spectra::SymGEigsShiftSolver<ShiftInvertOp, MassOp, Spectra::GEigsMode::ShiftInvert> eigs(
       op, mass_op, nev, ncv, sigma);  // A - sigma B is factorised already
   eigs.init();
-  const Eigen::Index n_converged =
-      eigs.compute(Spectra::SortRule::LargestMagn, kMaxRestarts, kEigenTolerance);
+  Eigen::Index n_converged = 0;
+  for (int done = 0; done < kMaxRestarts; done += kEigenProgressRestarts) {
+    n_converged =
+        eigs.compute(Spectra::SortRule::LargestMagn,
+                     std::min(kEigenProgressRestarts, kMaxRestarts - done), kEigenTolerance);
+    if (n_converged >= nev) break;
+    const double elapsed = seconds_since(start);
+    if (progress && elapsed > 2.0)
+      progress(static_cast<int>(eigs.num_iterations()), static_cast<int>(n_converged),
+               static_cast<int>(nev), elapsed);
+  }
   if (n_converged < 1)
     throw SolverError("eigen mode: Spectra's shift-invert Lanczos found no eigenpair near mu = " +
                       short_number(problem.lambda) + " after " +

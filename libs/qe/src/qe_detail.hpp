@@ -52,7 +52,10 @@ QeResult solve_augmented_cholmod(const ScaledProblem& sp, double target, int max
                                  const FactorisationHook& hook);
 
 /// The eigen mode: the eigenpair of W f = mu M f with mu nearest lambda (f, eigenvalue, timings).
-QeResult solve_eigen_mode(const QeProblem& problem, const FactorisationHook& hook);
+/// QeOptions::on_eigen_progress (may be empty).
+using EigenProgress = std::function<void(int, int, int, double)>;
+QeResult solve_eigen_mode(const QeProblem& problem, const FactorisationHook& hook,
+                          const EigenProgress& progress = {});
 
 /// Seconds since `start`.
 inline double seconds_since(std::chrono::steady_clock::time_point start) {

@@ -155,7 +155,8 @@ QeResult solve_quasi_eigenfunction(const QeProblem& problem, const QeOptions& op
   QeResult result;
   if (mode == Mode::Eigen) {
     validate_eigen(problem);
-    result = detail::solve_eigen_mode(problem, options.before_factorisation);
+    result =
+        detail::solve_eigen_mode(problem, options.before_factorisation, options.on_eigen_progress);
   } else {
     validate_constrained(problem);
     const auto start = std::chrono::steady_clock::now();
