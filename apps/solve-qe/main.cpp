@@ -89,10 +89,11 @@ void run(const Paths& p, const Flags& f, qe::QeOptions o, const std::string& com
     if (plan.estimated_seconds() > kAnnouncedSeconds)
       log_info("solve-qe: factorising " + plan.summary());
   };
-  o.on_eigen_progress = [](int restarts, int converged, int wanted, double seconds) {
-    log_info("solve-qe: eigen mode: " + std::to_string(restarts) + " Lanczos restarts, " +
-             std::to_string(converged) + " of " + std::to_string(wanted) +
-             " eigenpairs converged, " + std::to_string(static_cast<int>(seconds)) + " s so far");
+  o.on_eigen_progress = [](int solves, double seconds) {
+    log_info("solve-qe: eigen mode: shift-invert Lanczos still searching, " +
+             std::to_string(solves) + " solves with the factor, " +
+             std::to_string(static_cast<int>(seconds)) +
+             " s so far (symmetric shapes with repeated eigenvalues take longest)");
   };
   PhaseTimer timer("solve-qe");
   timer.start("read ops state");

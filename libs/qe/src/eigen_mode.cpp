@@ -26,6 +26,9 @@ constexpr int kMaxRestarts = 1000;
 /// Relative move of the shift after a zero pivot.
 constexpr double kShiftNudge = 1e-7;
 
+/// Seconds between two progress lines of a long eigen search.
+constexpr double kEigenProgressSeconds = 10.0;
+
 /// y = (A - sigma B)^-1 x, A = -W, B = diag(mass): Spectra's OpType for shift-invert.
 class ShiftInvertOp {
  public:
@@ -61,6 +64,22 @@ class ShiftInvertOp {
   void perform_op(const double* x_in, double* y_out) const {
     const Eigen::Map<const Eigen::VectorXd> x(x_in, rows());
     Eigen::Map<Eigen::VectorXd>(y_out, rows()) = factor_.solve(x);
+    ++n_solves_;
+    if (!progress_) return;
+    const double elapsed = seconds_since(progress_start_);
+    if (elapsed > 2.0 && elapsed - last_report_ >= kEigenProgressSeconds) {
+      last_report_ = elapsed;
+      progress_(n_solves_, elapsed);
+    }
+  }
+
+  /// From now on, perform_op reports (solves so far, seconds since `start`) every
+  /// kEigenProgressSeconds once 2 s have passed; an empty `progress` stops it. Reporting reads the
+  /// clock only: the arithmetic, and so the result, do not depend on it.
+  void report_progress(const EigenProgress& progress, std::chrono::steady_clock::time_point start) {
+    progress_ = progress;
+    progress_start_ = start;
+    last_report_ = 0.0;
   }
 
   double factor_seconds() const { return factor_seconds_; }
@@ -87,6 +106,10 @@ class ShiftInvertOp {
   const FactorisationHook& hook_;
   bool analysed_ = false;
   double factor_seconds_ = 0.0;
+  EigenProgress progress_;
+  std::chrono::steady_clock::time_point progress_start_;
+  mutable double last_report_ = 0.0;
+  mutable int n_solves_ = 0;
   double factorised_shift_ = std::numeric_limits<double>::quiet_NaN();
 };
 
@@ -118,10 +141,6 @@ Eigen::VectorXd normalised(Eigen::VectorXd f, const Eigen::VectorXd& mass) {
 
 }  // namespace
 
-/// Runs the restarts in chunks of this many, so that a long search can report progress (each chunk
-/// rebuilds the Lanczos basis from its current first vector: a few extra operator applications).
-constexpr int kEigenProgressRestarts = 50;
-
 QeResult solve_eigen_mode(const QeProblem& problem, const FactorisationHook& hook,
                           const EigenProgress& progress) {
   QeResult result;
@@ -136,17 +155,10 @@ QeResult solve_eigen_mode(const QeProblem& problem, const FactorisationHook& hoo
   Spectra::SymGEigsShiftSolver<ShiftInvertOp, MassOp, Spectra::GEigsMode::ShiftInvert> eigs(
       op, mass_op, nev, ncv, sigma);  // A - sigma B is factorised already
   eigs.init();
-  Eigen::Index n_converged = 0;
-  for (int done = 0; done < kMaxRestarts; done += kEigenProgressRestarts) {
-    n_converged =
-        eigs.compute(Spectra::SortRule::LargestMagn,
-                     std::min(kEigenProgressRestarts, kMaxRestarts - done), kEigenTolerance);
-    if (n_converged >= nev) break;
-    const double elapsed = seconds_since(start);
-    if (progress && elapsed > 2.0)
-      progress(static_cast<int>(eigs.num_iterations()), static_cast<int>(n_converged),
-               static_cast<int>(nev), elapsed);
-  }
+  op.report_progress(progress, start);
+  const Eigen::Index n_converged =
+      eigs.compute(Spectra::SortRule::LargestMagn, kMaxRestarts, kEigenTolerance);
+  op.report_progress({}, start);
   if (n_converged < 1)
     throw SolverError("eigen mode: Spectra's shift-invert Lanczos found no eigenpair near mu = " +
                       short_number(problem.lambda) + " after " +

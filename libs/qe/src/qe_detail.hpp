@@ -53,7 +53,7 @@ QeResult solve_augmented_cholmod(const ScaledProblem& sp, double target, int max
 
 /// The eigen mode: the eigenpair of W f = mu M f with mu nearest lambda (f, eigenvalue, timings).
 /// QeOptions::on_eigen_progress (may be empty).
-using EigenProgress = std::function<void(int, int, int, double)>;
+using EigenProgress = std::function<void(int, double)>;
 QeResult solve_eigen_mode(const QeProblem& problem, const FactorisationHook& hook,
                           const EigenProgress& progress = {});
 

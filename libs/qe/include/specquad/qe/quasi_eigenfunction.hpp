@@ -69,10 +69,10 @@ struct QeOptions {
   /// Called before every numeric factorisation, after its symbolic analysis (progress lines in
   /// the app; not a parameter); may be empty.
   std::function<void(const FactorisationPlan&)> before_factorisation;
-  /// Eigen mode: called every kEigenProgressRestarts Lanczos restarts once the search has run for
-  /// more than 2 s, with the restarts so far, the eigenpairs converged of those wanted and the
-  /// seconds elapsed (progress lines; the search has no reliable time estimate); may be empty.
-  std::function<void(int restarts, int converged, int wanted, double seconds)> on_eigen_progress;
+  /// Eigen mode: called every 10 s once the Lanczos search has run for 2 s, with the solves with
+  /// the factor so far and the seconds elapsed (progress lines; the search has no reliable time
+  /// estimate, and the results do not depend on the calls); may be empty.
+  std::function<void(int solves, double seconds)> on_eigen_progress;
 };
 
 /// The problem. L is #V x #V (L_r, not symmetric), B is #B x #V, C has #B entries.
