@@ -181,7 +181,8 @@ int main(int argc, char** argv) {
   app.add_option("--step-tolerance", options.step_tolerance,
                  "Relative residual at which a Gauss-Newton step solved by conjugate gradients on "
                  "the last CHOLMOD factorisation is accepted (the factor is renewed when CG needs "
-                 "more than 20 iterations); 0 factorises J^T J at every step (exact Gauss-Newton, "
+                 "more than 20 iterations, or the step before needed more than 12); dimensionless "
+                 "fraction in [0, 0.5]; 0 factorises J^T J at every step (exact Gauss-Newton, "
                  "as the paper)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 0.5));

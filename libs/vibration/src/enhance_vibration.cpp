@@ -36,9 +36,10 @@
 // Inexact steps. Between iterations only the amplitude rows and mu change, so the last factor is
 // a good preconditioner for the next G^T G: the step is solved by conjugate gradients on it to a
 // relative residual of step_tolerance (0.1 by default, a standard truncated Gauss-Newton forcing
-// term), and the matrix is refactorised only when CG has not converged in kMaxCgIterations. One
+// term), and the matrix is refactorised only when CG has not converged in kMaxCgIterations, or
+// when the previous step's CG needed more than kStaleAfterCgIterations. One
 // CG iteration costs two triangular solves (about 1/30 of a numeric factorisation here), and
-// fandisk's ten iterations need one factorisation and about 35 CG iterations; the energies reached
+// fandisk's ten iterations need one factorisation and about 40 CG iterations; the energies reached
 // agree with exact steps to 4 digits (docs/DESIGN.md, "Vibration steps"). step_tolerance = 0 is
 // exact Gauss-Newton: a factorisation at every trial, as the paper.
 
@@ -184,6 +185,10 @@ void set_damping(NormalRows& nr, Eigen::Index n, double mu) {
 
 /// Conjugate-gradient iterations on the last factor before a step gives up and refactors.
 constexpr int kMaxCgIterations = 20;
+/// A step whose CG needed more than this many iterations marks the factor as stale: the next step
+/// refactorises at once instead of spending kMaxCgIterations first (beetle: 89 -> 69 CG
+/// iterations for the same two factorisations and the same result).
+constexpr int kStaleAfterCgIterations = 12;
 
 struct StaleFactorCg {
   Eigen::VectorXd x;
@@ -277,6 +282,7 @@ VibrationResult enhance_vibration(const VibrationProblem& p, const VibrationOpti
     chol.analyze_normal(nr.G);
     res.analyze_seconds = seconds_since(t0);
     double mu_scale = 0.0;
+    int last_cg = 0;  // CG iterations of the last step solved on the factor
     for (int it = 0; it < o.iterations; ++it) {
       const Eigen::Matrix2Xd frames = frames_of(s, o, res.f);
       double* jv = nr.G.valuePtr() + nr.jacobian_offset;
@@ -291,12 +297,13 @@ VibrationResult enhance_vibration(const VibrationProblem& p, const VibrationOpti
         set_damping(nr, n, mu_rel * mu_scale);
         Eigen::VectorXd step;
         bool solved = false;
-        if (chol.factorized() && o.step_tolerance > 0) {
+        if (chol.factorized() && o.step_tolerance > 0 && last_cg <= kStaleAfterCgIterations) {
           t0 = Clock::now();
           const StaleFactorCg cg =
               stale_factor_cg(nr.G, chol, gradient, o.step_tolerance, kMaxCgIterations);
           res.cg_seconds += seconds_since(t0);
           res.cg_iterations += cg.iterations;
+          last_cg = cg.iterations;
           if (cg.converged) {
             step = cg.x;
             solved = true;
@@ -308,6 +315,7 @@ VibrationResult enhance_vibration(const VibrationProblem& p, const VibrationOpti
           res.factor_seconds += seconds_since(t0);
           ++res.factorizations;
           step = chol.solve(gradient);
+          last_cg = 0;
         }
         const Eigen::VectorXd f_try = res.f - step;
         const EnergyTerms e = energy_in_frames(s, p, f_try, frames_of(s, o, f_try));
