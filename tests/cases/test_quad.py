@@ -127,6 +127,26 @@ def case_rockerarm_runs_through_with_defaults():
            f"rockerarm Hausdorff {r['hausdorff_fraction_of_diagonal']}")
 
 
+def case_elephant_local_persistence():
+    """An organic model at its defaults (its 30-degree creases are mesh noise). The QE's amplitude
+    gathers in a few regions; persistence relative to the local amplitude keeps cells where f is
+    weak, the global rule (--global-persistence) leaves cells many wavelengths wide there."""
+    out, r = quad_chain("elephant", vibration=True)
+    expect(r["pure_quad"], "elephant: pure quad")
+    h_local = r["hausdorff_fraction_of_diagonal"]
+    g = harness.OUT / "elephant-global"
+    run("extract-msc", "--in", out / "vib", "--out", g / "msc", "--global-persistence")
+    run("param-relax", "--in", g / "msc", "--out", g / "param")
+    run("subdivide", "--in", g / "param", "--out", g / "quad")
+    run("mesh-report", "--in", g / "quad", "--out", g / "report.json", "--quiet")
+    h_global = json.loads((g / "report.json").read_text())["metrics"]["hausdorff_fraction_of_diagonal"]
+    print(f"elephant: {r['n_quads']} quads, Hausdorff {h_local:.4f} (local persistence) against "
+          f"{h_global:.4f} (global)")
+    expect(h_local < 0.05, f"elephant Hausdorff {h_local} with local persistence")
+    expect(h_global > 2 * h_local, f"elephant: global persistence {h_global} is not worse than "
+           f"local {h_local}")
+
+
 def case_same_bytes_twice():
     """param-relax (per-cell maps in parallel) and subdivide give the same bytes on a rerun."""
     out, _ = quad_chain("square", "--lambda", -(4 * math.pi) ** 2, tag="-again",
