@@ -4,6 +4,7 @@
 # levels and the number of critical points. Levels: the shipped mesh, and prep-features'
 # refinement with --refine-mu chosen so about every edge is split once, then twice.
 #   bench/run_qe_convergence.sh
+#   OPS_ARGS="--curve-fit-points 24" bench/run_qe_convergence.sh   (other build-operators options)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 make -f Makefile.pipeline build >/dev/null
@@ -11,7 +12,7 @@ root=bench/out/qe-convergence
 run_level() {  # lambda tag mu
   local d=$root/$2
   build/bin/prep-features -q --mesh examples/square/square.off --out $d/prep --lambda $1 --refine-mu $3
-  build/bin/build-operators -q --in $d/prep --out $d/ops
+  build/bin/build-operators -q --in $d/prep --out $d/ops ${OPS_ARGS:-}
   build/bin/solve-qe -q --in $d/ops --out $d/qe
   build/bin/extract-msc -q --in $d/qe --out $d/msc
 }
