@@ -43,6 +43,12 @@ void add_options(CLI::App& app, Paths& p, prep::PrepOptions& o) {
                  "shorter than this many local quad edges (pi/sqrt(-lambda r)); 0 keeps them")
       ->capture_default_str()
       ->check(cli::closed(0.0, 100.0, "quad edges"));
+  app.add_option("--corner-window", o.corner_window,
+                 "Keep an angle corner only if the curve turns by more than --corner-angle "
+                 "between the points this many local quad edges before and after it, and no "
+                 "sharper corner is that close; 0 keeps every angle corner")
+      ->capture_default_str()
+      ->check(cli::closed(0.0, 10.0, "quad edges"));
   app.add_option("--density", o.density,
                  "Density r (quad edge ~ 1/sqrt(r)): uniform | file:PATH | "
                  "featuredist:ALPHA[,SIGMA] (r = 1 + ALPHA exp(-d/SIGMA), d the geodesic distance "

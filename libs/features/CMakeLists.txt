@@ -6,7 +6,8 @@ add_library(specquad_features
   src/geodesic_distance.cpp
   src/refine.cpp
   src/delaunay_flips.cpp
-  src/prune_features.cpp)
+  src/prune_features.cpp
+  src/thin_corners.cpp)
 target_include_directories(specquad_features PUBLIC include)
 target_link_libraries(specquad_features PUBLIC specquad_mesh specquad_core Eigen3::Eigen
   PRIVATE specquad_store)

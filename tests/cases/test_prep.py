@@ -47,6 +47,19 @@ def case_bunny_drops_unreferenced_vertices():
     expect("1113" in r.stderr and "warning" in r.stderr, f"no warning in {r.stderr!r}")
 
 
+def case_bunny_hole_zigzags_are_not_corners():
+    # The scan's holes zigzag from triangle to triangle: per edge, 111 of their vertices turn by
+    # more than 40 degrees. Over half a quad edge either side only the sharp few do.
+    _, raw, _ = prep("bunny", "--target-quads", 1500, "--feature-angle", 0, "--refine", "none",
+                     "--corner-window", 0)
+    expect_equal(raw["n_corners"], 111, "bunny corners by per-edge turning")
+    expect_equal(raw["n_corners_thinned"], 0, "nothing thinned at --corner-window 0")
+    _, m, _ = prep("bunny", "--target-quads", 1500, "--feature-angle", 0, "--refine", "none")
+    expect(m["n_corners"] <= 25, f"bunny keeps {m['n_corners']} corners")
+    expect_equal(m["n_corners"] + m["n_corners_thinned"], 111, "corners kept + thinned")
+    expect_equal(m["n_boundary_loops"], 5, "bunny boundary loops")
+
+
 def case_beetle():
     _, m, _ = prep("beetle", "--lambda", -8600, "--refine", "none")
     expect_equal(m["n_boundary_loops"], 11, "beetle loops")
@@ -60,6 +73,7 @@ def case_fandisk():
     expect_equal(m["n_sharp_edges_detected"], 722, "fandisk edges sharper than 30 degrees")
     expect_equal(m["n_feature_curves"], FANDISK_CURVES, "fandisk feature curves")
     expect_equal(m["n_corners"], FANDISK_CORNERS, "fandisk corners")
+    expect_equal(m["n_corners_thinned"], 0, "fandisk: every CAD corner turns over the window")
 
 
 def case_block():

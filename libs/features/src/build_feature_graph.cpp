@@ -91,12 +91,16 @@ double turning_angle_deg(const Eigen::MatrixXd& V, int prev, int v, int next) {
   return std::atan2(in.cross(out).norm(), in.dot(out)) * 180.0 / std::numbers::pi;
 }
 
-/// Corner flags: degree != 2, forced, kind changes, or turning by more than the corner angle.
+/// Corner flags: degree != 2, forced, kind changes, or turning by more than the corner angle
+/// (except at `smooth_vertices`).
 std::vector<char> find_corners(const Eigen::MatrixXd& V, const std::vector<CurveEdge>& edges,
                                const Incidence& inc, const std::vector<int>& forced_corners,
-                               double corner_angle_deg) {
+                               double corner_angle_deg, const std::vector<int>& smooth_vertices) {
   const int n = static_cast<int>(V.rows());
   std::vector<char> corner(static_cast<std::size_t>(n), 0);
+  std::vector<char> smooth(static_cast<std::size_t>(n), 0);
+  for (int v : smooth_vertices)
+    if (v >= 0 && v < n) smooth[v] = 1;
   for (int v = 0; v < n; ++v) {
     const int deg = inc.degree(v);
     if (deg == 0) continue;
@@ -107,7 +111,8 @@ std::vector<char> find_corners(const Eigen::MatrixXd& V, const std::vector<Curve
     const CurveEdge& e0 = edges[inc.rows[inc.offsets[v]]];
     const CurveEdge& e1 = edges[inc.rows[inc.offsets[v] + 1]];
     if (e0.kind != e1.kind ||
-        turning_angle_deg(V, other_end(e0, v), v, other_end(e1, v)) > corner_angle_deg)
+        (!smooth[v] &&
+         turning_angle_deg(V, other_end(e0, v), v, other_end(e1, v)) > corner_angle_deg))
       corner[v] = 1;
   }
   for (int v : forced_corners) {
@@ -182,11 +187,13 @@ void tag_vertices(const std::vector<CurveEdge>& edges, const std::vector<char>& 
 FeatureGraph build_feature_graph(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                                  const Eigen::MatrixXi& curve_edges,
                                  const std::vector<CurveKind>& edge_kind,
-                                 const std::vector<int>& forced_corners, double corner_angle_deg) {
+                                 const std::vector<int>& forced_corners, double corner_angle_deg,
+                                 const std::vector<int>& smooth_vertices) {
   const int n = static_cast<int>(V.rows());
   const std::vector<CurveEdge> edges = canonical_edges(curve_edges, edge_kind, n);
   const Incidence inc = incidence(edges, n);
-  const std::vector<char> corner = find_corners(V, edges, inc, forced_corners, corner_angle_deg);
+  const std::vector<char> corner =
+      find_corners(V, edges, inc, forced_corners, corner_angle_deg, smooth_vertices);
 
   FeatureGraph g;
   const int n_edges = static_cast<int>(edges.size());

@@ -90,7 +90,7 @@ std::vector<char> curves_to_remove(const Eigen::MatrixXd& V, const FeatureGraph&
         !group_fixed[root] && group_length[root] * group_length[root] < group_threshold[root];
     const bool closed = chain.front() == chain.back();
     const bool dangling = !closed && (degree[chain.front()] == 1 || degree[chain.back()] == 1);
-    remove[c] = short_group || (dangling && length[c] < threshold[c]);
+    remove[c] = short_group || ((dangling || closed) && length[c] < threshold[c]);
   }
   return remove;
 }
@@ -100,7 +100,8 @@ std::vector<char> curves_to_remove(const Eigen::MatrixXd& V, const FeatureGraph&
 FeatureGraph prune_short_features(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                                   const FeatureGraph& graph, const Eigen::VectorXd& min_length,
                                   const std::vector<std::array<int, 2>>& protected_edges,
-                                  double corner_angle_deg, PruneReport* report) {
+                                  double corner_angle_deg, PruneReport* report,
+                                  const std::vector<int>& smooth_vertices) {
   PruneReport local;
   PruneReport& rep = report ? *report : local;
   rep = PruneReport{};
@@ -130,7 +131,7 @@ FeatureGraph prune_short_features(const Eigen::MatrixXd& V, const Eigen::MatrixX
       kept.row(static_cast<Eigen::Index>(i)) = g.curve_edges.row(rows[i]);
       kinds.push_back(g.edge_kind[rows[i]]);
     }
-    g = build_feature_graph(V, F, kept, kinds, {}, corner_angle_deg);
+    g = build_feature_graph(V, F, kept, kinds, {}, corner_angle_deg, smooth_vertices);
   }
 }
 

@@ -61,16 +61,33 @@ void density_and_lambda(const PrepOptions& o, int n_input_faces, PreparedSurface
 
 /// Drops feature curves shorter than --min-feature-quads local quad edges (prune_features.hpp),
 /// then recomputes density and lambda if anything went.
+/// After thin_corners, a second call sees the merged curves (a loop that lost its corners can be
+/// too short); the reports add up.
 void prune_short_features(const PrepOptions& o, const std::vector<std::array<int, 2>>& user_edges,
                           int n_input_faces, PreparedSurface& s) {
   if (!(o.min_feature_quads > 0)) return;
   const Eigen::VectorXd min_length =
       o.min_feature_quads * std::numbers::pi / (-s.lambda * s.r.array()).sqrt();
-  features::FeatureGraph pruned = features::prune_short_features(
-      s.V, s.F, s.features, min_length, user_edges, o.corner_angle, &s.prune_report);
-  if (s.prune_report.n_curves_removed == 0) return;
+  features::PruneReport report;
+  features::FeatureGraph pruned =
+      features::prune_short_features(s.V, s.F, s.features, min_length, user_edges, o.corner_angle,
+                                     &report, s.corner_report.removed);
+  if (report.n_curves_removed == 0) return;
+  s.prune_report.n_curves_removed += report.n_curves_removed;
+  s.prune_report.n_edges_removed += report.n_edges_removed;
+  s.prune_report.length_removed += report.length_removed;
   s.features = std::move(pruned);
   density_and_lambda(o, n_input_faces, s);
+}
+
+/// Drops angle corners the element size cannot resolve (thin_corners.hpp); the window is
+/// --corner-window local quad edges.
+void thin_corners(const PrepOptions& o, PreparedSurface& s) {
+  if (!(o.corner_window > 0)) return;
+  const Eigen::VectorXd window =
+      o.corner_window * std::numbers::pi / (-s.lambda * s.r.array()).sqrt();
+  s.features =
+      features::thin_corners(s.V, s.F, s.features, window, o.corner_angle, &s.corner_report);
 }
 
 void refine(const PrepOptions& o, PreparedSurface& s) {
@@ -99,10 +116,11 @@ void refine(const PrepOptions& o, PreparedSurface& s) {
   Eigen::VectorXi input_vertex = Eigen::VectorXi::Constant(s.V.rows(), -1);
   input_vertex.head(n_old) = s.input_vertex;
   s.input_vertex = std::move(input_vertex);
-  // Old corners stay corners; new vertices sit at the midpoints of straight curve edges.
+  // Old corners stay corners and nothing else becomes one: new vertices sit at the midpoints of
+  // straight curve edges, and the old vertices' corners were decided before (thin_corners).
   const features::FeatureGraph old = std::move(s.features);
   s.features = features::build_feature_graph(s.V, s.F, rr.curve_edges, rr.edge_kind, old.corners,
-                                             o.corner_angle);
+                                             features::kNoAngleCorners);
   s.min_angle_deg = mesh::min_triangle_angle_deg(s.V, s.F);
 }
 
@@ -127,6 +145,9 @@ void validate(const PrepOptions& o) {
   if (!(o.min_feature_quads >= 0.0 && o.min_feature_quads <= 100.0))
     throw InvalidInput("--min-feature-quads " + number(o.min_feature_quads) +
                        ": must be in [0, 100] quad edges (0 keeps every curve)");
+  if (!(o.corner_window >= 0.0 && o.corner_window <= 10.0))
+    throw InvalidInput("--corner-window " + number(o.corner_window) +
+                       ": must be in [0, 10] quad edges (0 keeps every angle corner)");
   if (o.refine != "auto" && o.refine != "none")
     throw InvalidInput("--refine '" + o.refine + "': must be auto or none");
   if (!(o.refine_mu > 0.0 && o.refine_mu <= 10.0))
@@ -167,6 +188,9 @@ PreparedSurface prepare_surface(const mesh::PolygonSoup& soup, const std::string
   start(timer, "density");
   density_and_lambda(o, static_cast<int>(clean.F.rows()), s);
   start(timer, "short features");
+  prune_short_features(o, fo.user_edges, static_cast<int>(clean.F.rows()), s);
+  start(timer, "corners");
+  thin_corners(o, s);
   prune_short_features(o, fo.user_edges, static_cast<int>(clean.F.rows()), s);
 
   start(timer, "refine");

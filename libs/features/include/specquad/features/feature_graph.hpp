@@ -63,12 +63,15 @@ FeatureGraph detect_features(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                              const FeatureOptions& options, FeatureReport* report = nullptr);
 
 /// Chains given curve edges (#C x 2, any order) into curves. Corners are the vertices of graph
-/// degree other than 2, the vertices in `forced_corners`, and curve vertices turning by more than
-/// `corner_angle_deg`. Used after refinement, where new vertices are never corners.
+/// degree other than 2, the vertices in `forced_corners`, vertices where a boundary and a feature
+/// curve meet, and curve vertices turning by more than `corner_angle_deg` unless they are in
+/// `smooth_vertices` (angle corners dropped by thin_corners). Used after refinement, where new
+/// vertices are never corners.
 FeatureGraph build_feature_graph(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                                  const Eigen::MatrixXi& curve_edges,
                                  const std::vector<CurveKind>& edge_kind,
-                                 const std::vector<int>& forced_corners, double corner_angle_deg);
+                                 const std::vector<int>& forced_corners, double corner_angle_deg,
+                                 const std::vector<int>& smooth_vertices = {});
 
 /// Parses a feature-edge file: lines "i j" (0-based input vertex indices), '#' starts a comment,
 /// blank lines ignored. Throws InvalidInput "<file>:<line>: ..." on malformed lines or indices

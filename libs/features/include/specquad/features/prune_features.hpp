@@ -21,16 +21,19 @@ struct PruneReport {
 };
 
 /// Removes, repeatedly until none is left, every feature curve (kind Feature) shorter than
-/// `min_length` that ends at a free end (a vertex with one curve edge), and every connected group
-/// of feature curves that touches no boundary and is shorter than `min_length` in total.
+/// `min_length` that ends at a free end (a vertex with one curve edge) or is closed (a loop
+/// through at most one corner), and every connected group of feature curves that touches no
+/// boundary and is shorter than `min_length` in total.
 /// `min_length` is per vertex (#V, V's units: the local quad edge length times a factor), averaged
 /// over a curve's vertices (and, length-weighted, over a group's curves). Curves
 /// holding a user edge (`protected_edges`, vertex pairs) and boundary curves are never removed.
-/// The curves are rebuilt with build_feature_graph (corner angle `corner_angle_deg`). Returns the
-/// new graph; `report` (optional) says what went.
+/// The curves are rebuilt with build_feature_graph (corner angle `corner_angle_deg`, never an
+/// angle corner at `smooth_vertices`). Returns the new graph; `report` (optional) says what went
+/// (and is reset).
 FeatureGraph prune_short_features(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                                   const FeatureGraph& graph, const Eigen::VectorXd& min_length,
                                   const std::vector<std::array<int, 2>>& protected_edges,
-                                  double corner_angle_deg, PruneReport* report = nullptr);
+                                  double corner_angle_deg, PruneReport* report = nullptr,
+                                  const std::vector<int>& smooth_vertices = {});
 
 }  // namespace specquad::features

@@ -16,6 +16,7 @@
 #include "specquad/features/feature_graph.hpp"
 #include "specquad/features/prune_features.hpp"
 #include "specquad/features/refine.hpp"
+#include "specquad/features/thin_corners.hpp"
 #include "specquad/mesh/clean_mesh.hpp"
 #include "specquad/mesh/normalise.hpp"
 
@@ -24,11 +25,12 @@ namespace specquad::prep {
 /// Options of prep-features; every field is a flag of the same name (underscores for dashes)
 /// and a key of the manifest's "parameters".
 struct PrepOptions {
-  bool repair = false;                    ///< --repair
-  double feature_angle = 30.0;            ///< --feature-angle, degrees; 0 disables
-  double corner_angle = 40.0;             ///< --corner-angle, degrees
-  double min_fragment_length = 0.05;      ///< --min-fragment-length, normalised units
-  double min_feature_quads = 1.0;         ///< --min-feature-quads, local quad edges; 0 keeps all
+  bool repair = false;                ///< --repair
+  double feature_angle = 30.0;        ///< --feature-angle, degrees; 0 disables
+  double corner_angle = 40.0;         ///< --corner-angle, degrees
+  double min_fragment_length = 0.05;  ///< --min-fragment-length, normalised units
+  double min_feature_quads = 1.0;     ///< --min-feature-quads, local quad edges; 0 keeps all
+  double corner_window = 0.5;  ///< --corner-window, local quad edges; 0 keeps every angle corner
   std::string density = "uniform";        ///< --density spec (features::parse_density_spec)
   std::optional<double> lambda;           ///< --lambda, negative
   std::optional<double> target_quads;     ///< --target-quads, positive
@@ -56,13 +58,14 @@ struct PreparedSurface {
   features::FeatureGraph features;       ///< on the refined mesh
   features::FeatureReport feature_report;
   features::PruneReport prune_report;  ///< feature curves shorter than --min-feature-quads
-  double lambda = 0.0;                 ///< the wave number used by later stages
-  std::string lambda_source;           ///< "lambda", "target-quads" or "default"
-  double target_quads = 0.0;           ///< the quad count lambda corresponds to
-  double density_scale = 1.0;          ///< factor applied so min r = 1
-  double density_integral = 0.0;       ///< integral of r dA on the normalised surface
-  int n_input_vertices = 0;            ///< vertices in the input file
-  int refined_from_vertices = 0;       ///< #V before refinement (after cleaning)
+  features::CornerThinningReport corner_report;  ///< angle corners below the element size
+  double lambda = 0.0;                           ///< the wave number used by later stages
+  std::string lambda_source;                     ///< "lambda", "target-quads" or "default"
+  double target_quads = 0.0;                     ///< the quad count lambda corresponds to
+  double density_scale = 1.0;                    ///< factor applied so min r = 1
+  double density_integral = 0.0;                 ///< integral of r dA on the normalised surface
+  int n_input_vertices = 0;                      ///< vertices in the input file
+  int refined_from_vertices = 0;                 ///< #V before refinement (after cleaning)
   int refined_from_faces = 0;
   std::int64_t n_refine_splits = 0;
   std::int64_t n_refine_flips = 0;  ///< edges flipped after bisection (flat regions made Delaunay)
