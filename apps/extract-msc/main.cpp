@@ -48,7 +48,8 @@ void run(const Paths& p, const msc::MscOptions& o, const std::string& command) {
   const Eigen::VectorXd amplitude =
       msc::relative_local_amplitude(in.complex, in.f, rings, kAmplitudeFloor);
   timer.start("morse-smale complex");
-  const msc::MorseSmaleComplex complex = msc::morse_smale_complex(in.complex, in.f, o, &amplitude);
+  const msc::MorseSmaleComplex complex =
+      msc::morse_smale_complex(in.complex, in.f, o, &amplitude, &in.V);
 
   store::StateWriter state(p.out, "extract-msc", timer, command,
                            store::Json{{"persistence", o.persistence},

@@ -97,6 +97,7 @@ void fill_metrics(const MscMetrics& m, const MorseSmaleComplex& msc, store::Json
   j["n_pairs_cancelled"] = msc.n_pairs_cancelled;
   j["n_cells_repaired"] = msc.n_cells_repaired;
   j["n_curves_without_saddle"] = msc.n_curves_without_saddle;
+  j["n_flat_curve_minima"] = msc.n_flat_curve_minima;
   j["warnings"] = msc.warnings;
 }
 

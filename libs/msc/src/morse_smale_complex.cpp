@@ -1,7 +1,11 @@
 #include "specquad/msc/morse_smale_complex.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <string>
+
+#include <Eigen/Geometry>
 
 #include "ms_cells.hpp"
 #include "specquad/core/errors.hpp"
@@ -141,6 +145,77 @@ int repair_enclosed_extrema(const MeshComplex& c, DiscreteGradient& g, MorseSmal
   return repaired;
 }
 
+/// A cell corner wider than this (degrees) is flat: scaled Jacobian below sin(20 deg) = 0.34.
+constexpr double kFlatCornerDeg = 160.0;
+
+/// True if node n is a saddle on a boundary or feature curve.
+bool curve_saddle(const MeshComplex& c, const MorseSmaleComplex& msc, int n) {
+  return msc.nodes[n].type == NodeType::Saddle && c.curve_edge[msc.nodes[n].cell];
+}
+
+/// The descending arc from saddle node s to minimum node m, if it is the only one; else nullptr.
+const Arc* only_arc_between(const MorseSmaleComplex& msc, int s, int m) {
+  const Arc* found = nullptr;
+  for (const Arc& a : msc.arcs)
+    if (a.descending && a.saddle == s && a.extremum == m) {
+      if (found) return nullptr;
+      found = &a;
+    }
+  return found;
+}
+
+/// The angle at minimum node m between the chords to the midpoints of saddle nodes s0, s1,
+/// degrees.
+double corner_angle_deg(const MeshComplex& c, const Eigen::MatrixXd& V,
+                        const MorseSmaleComplex& msc, int m, int s0, int s1) {
+  const Eigen::Vector3d p = V.row(msc.nodes[m].cell).transpose();
+  const auto chord = [&](int s) {
+    const int e = msc.nodes[s].cell;
+    return Eigen::Vector3d(0.5 * (V.row(c.topo.E(e, 0)) + V.row(c.topo.E(e, 1))).transpose() - p);
+  };
+  const Eigen::Vector3d a = chord(s0), b = chord(s1);
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / std::numbers::pi;
+}
+
+/// The repair rule for a flat cell corner: in a cell m-s-M-s' whose minimum m is a curve vertex
+/// (not a corner) and whose two sides at m both run along the curve (s and s' are curve
+/// saddles), m has no arc into that cell's side of the curve. Where the curve is about straight
+/// there (the chords from m to s and s' meet at more than kFlatCornerDeg) the quad would have a
+/// corner of about 180 degrees, so m is cancelled with the one of s, s' nearer to it in f (along
+/// the curve, not across strata); the cell then merges with its neighbour across the other
+/// saddle's arc into a quad. Where the curve bends, the corner is kept (cancelling would lengthen
+/// the chord along a curved feature). Returns the number of minima cancelled.
+int repair_flat_curve_minima(const MeshComplex& c, const Eigen::MatrixXd& V,
+                             const Eigen::VectorXd& f, DiscreteGradient& g,
+                             MorseSmaleComplex& msc) {
+  int repaired = 0;
+  std::vector<char> touched(msc.nodes.size(), 0);
+  for (const Cell& cell : msc.cells) {
+    if (cell.kind != CellKind::Quad) continue;
+    const int m = cell.corners[0], s0 = cell.corners[1], s1 = cell.corners[3];
+    const int v = msc.nodes[m].cell;
+    if (msc.nodes[m].type != NodeType::Minimum || !c.curve_vertex[v] || c.corner[v]) continue;
+    if (!curve_saddle(c, msc, s0) || !curve_saddle(c, msc, s1)) continue;
+    if (touched[m] || touched[s0] || touched[s1]) continue;  // the complex changed there
+    if (corner_angle_deg(c, V, msc, m, s0, s1) <= kFlatCornerDeg) continue;
+    const auto rise = [&](int s) {
+      const Eigen::Index a = c.topo.E(msc.nodes[s].cell, 0), b = c.topo.E(msc.nodes[s].cell, 1);
+      return std::max(f(a), f(b)) - f(v);
+    };
+    int first = s0, second = s1;
+    if (rise(s1) < rise(s0)) std::swap(first, second);
+    for (int s : {first, second}) {
+      const Arc* arc = only_arc_between(msc, s, m);
+      if (arc && cancel_pair(c, g, msc.nodes[s].cell, arc->cells.front(), true)) {
+        touched[m] = touched[s] = 1;
+        ++repaired;
+        break;
+      }
+    }
+  }
+  return repaired;
+}
+
 }  // namespace
 
 std::string cell_kind_name(CellKind k) {
@@ -160,7 +235,8 @@ std::string cell_kind_name(CellKind k) {
 }
 
 MorseSmaleComplex morse_smale_complex(const MeshComplex& c, const Eigen::VectorXd& f,
-                                      const MscOptions& o, const Eigen::VectorXd* amplitude) {
+                                      const MscOptions& o, const Eigen::VectorXd* amplitude,
+                                      const Eigen::MatrixXd* V) {
   if (f.size() != c.n_vertices())
     throw InvalidInput("extract-msc: f has " + std::to_string(f.size()) + " values for " +
                        std::to_string(c.n_vertices()) + " vertices");
@@ -176,8 +252,10 @@ MorseSmaleComplex morse_smale_complex(const MeshComplex& c, const Eigen::VectorX
   build_complex(c, g, msc);
   for (int round = 0; o.repair && round < 8; ++round) {
     const int repaired = repair_enclosed_extrema(c, g, msc);
-    if (repaired == 0) break;
-    msc.n_cells_repaired += repaired;
+    const int flat = repaired == 0 && V ? repair_flat_curve_minima(c, *V, f, g, msc) : 0;
+    if (repaired + flat == 0) break;
+    msc.n_cells_repaired += repaired + flat;
+    msc.n_flat_curve_minima += flat;
     build_complex(c, g, msc);
   }
   warn_about_corners(c, msc);

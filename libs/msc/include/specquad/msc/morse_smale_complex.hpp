@@ -81,16 +81,22 @@ struct MorseSmaleComplex {
   int n_cells_repaired = 0;  ///< degenerate cells removed by cancelling an enclosed extremum
   /// of which: minima on a curve without a saddle of its own, cancelled with an interior saddle
   int n_curves_without_saddle = 0;
+  /// of which: curve minima with a cell whose both sides at the minimum run along the curve (a
+  /// 180-degree corner), cancelled with a curve saddle next to them
+  int n_flat_curve_minima = 0;
   double persistence_threshold = 0.0;  ///< absolute, in units of f
   std::vector<std::string> warnings;   ///< curve stretches where f does not behave, etc.
 };
 
 /// Computes the complex of f (#V) on the mesh complex (curves and corners included). `amplitude`
 /// (#V, relative_local_amplitude) makes the persistence threshold local when
-/// options.local_persistence is set; without it the threshold is global.
+/// options.local_persistence is set; without it the threshold is global. `V` (#V x 3, the
+/// vertex positions) enables the repair of flat corners at curve minima (docs/DESIGN.md, "Flat
+/// curve minima"); without it that repair is skipped.
 MorseSmaleComplex morse_smale_complex(const MeshComplex& complex, const Eigen::VectorXd& f,
                                       const MscOptions& options,
-                                      const Eigen::VectorXd* amplitude = nullptr);
+                                      const Eigen::VectorXd* amplitude = nullptr,
+                                      const Eigen::MatrixXd* V = nullptr);
 
 // Steps, exposed for tests.
 
