@@ -1,0 +1,201 @@
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <set>
+
+#include "grid_mesh.hpp"
+#include "specquad/subdivide/remove_doublets.hpp"
+
+using namespace specquad;
+
+using subdivide::test::grid;
+
+namespace {
+
+/// Equal sizes and entries (Eigen's == needs equal sizes).
+template <class Matrix>
+bool same(const Matrix& a, const Matrix& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() && a == b;
+}
+
+/// Appends an off-curve vertex at (x, y, 0); returns its index.
+int add_vertex(quadmesh::QuadMesh& m, double x, double y) {
+  const auto v = static_cast<int>(m.V.rows());
+  m.V.conservativeResize(v + 1, 3);
+  m.V.row(v) << x, y, 0;
+  m.vertex_curve.conservativeResize(v + 1);
+  m.vertex_curve(v) = -1;
+  return v;
+}
+
+/// Splits quad row q = (a,b,c,d) along its diagonal a-c through v into (v,a,b,c) (row q) and
+/// (v,c,d,a) (appended): v becomes a doublet.
+void split_quad(quadmesh::QuadMesh& m, int q, int v) {
+  const Eigen::RowVector4i abcd = m.Q.row(q);
+  m.Q.row(q) << v, abcd(0), abcd(1), abcd(2);
+  m.Q.conservativeResize(m.Q.rows() + 1, 4);
+  m.Q.row(m.Q.rows() - 1) << v, abcd(2), abcd(3), abcd(0);
+}
+
+/// The quads as a set, each rotated to start at its smallest vertex (orientation kept).
+std::set<std::array<int, 4>> quad_set(const quadmesh::QuadMesh& m) {
+  std::set<std::array<int, 4>> s;
+  for (Eigen::Index q = 0; q < m.Q.rows(); ++q) {
+    std::array<int, 4> c{m.Q(q, 0), m.Q(q, 1), m.Q(q, 2), m.Q(q, 3)};
+    std::rotate(c.begin(), std::min_element(c.begin(), c.end()), c.end());
+    s.insert(c);
+  }
+  return s;
+}
+
+/// Valid, every directed edge used once (consistent orientation, manifold) and every quad
+/// counter-clockwise seen from +z.
+bool valid_and_oriented_up(const quadmesh::QuadMesh& m) {
+  quadmesh::validate(m);
+  std::map<std::pair<int, int>, int> directed;
+  for (Eigen::Index q = 0; q < m.Q.rows(); ++q) {
+    double twice_area = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      const int a = m.Q(q, k), b = m.Q(q, (k + 1) % 4);
+      if (++directed[{a, b}] > 1) return false;
+      twice_area += m.V(a, 0) * m.V(b, 1) - m.V(b, 0) * m.V(a, 1);
+    }
+    if (twice_area <= 0) return false;
+  }
+  return true;
+}
+
+/// The same mesh with vertex v renumbered 0 and the vertices before it moved up by one.
+quadmesh::QuadMesh with_vertex_first(const quadmesh::QuadMesh& m, int v) {
+  auto renumber = [v](int u) { return u == v ? 0 : u < v ? u + 1 : u; };
+  quadmesh::QuadMesh r = m;
+  for (Eigen::Index u = 0; u < m.V.rows(); ++u) {
+    r.V.row(renumber(static_cast<int>(u))) = m.V.row(u);
+    r.vertex_curve(renumber(static_cast<int>(u))) = m.vertex_curve(u);
+  }
+  r.Q = m.Q.unaryExpr(renumber);
+  r.curve_edges = m.curve_edges.unaryExpr(renumber);
+  r.corners = m.corners.unaryExpr(renumber);
+  return r;
+}
+
+/// A 2x2 grid whose bottom-left quad (0,1,4,3) is split through a new vertex 9.
+quadmesh::QuadMesh grid_with_doublet() {
+  quadmesh::QuadMesh m = grid(2);
+  split_quad(m, 0, add_vertex(m, 0.45, 0.55));
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("a doublet inside a grid is dissolved into the quad it split", "[subdivide]") {
+  quadmesh::QuadMesh m = grid_with_doublet();
+  REQUIRE(valid_and_oriented_up(m));
+  const subdivide::DoubletRemoval r = subdivide::remove_doublets(m);
+  CHECK(r.n_removed == 1);
+  CHECK(r.n_kept == 0);
+  const quadmesh::QuadMesh expected = grid(2);
+  CHECK(same(m.V, expected.V));
+  CHECK(quad_set(m) == quad_set(expected));
+  CHECK(m.Q.rows() == 4);
+  CHECK(valid_and_oriented_up(m));
+  CHECK(same(m.curve_edges, expected.curve_edges));
+  CHECK(same(m.corners, expected.corners));
+  CHECK(same(m.vertex_curve, expected.vertex_curve));
+  CHECK(r.old_vertex == std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8});
+}
+
+TEST_CASE("dissolving a doublet renumbers the vertices after it, curves and corners included",
+          "[subdivide]") {
+  quadmesh::QuadMesh m = with_vertex_first(grid_with_doublet(), 9);
+  const subdivide::DoubletRemoval r = subdivide::remove_doublets(m);
+  CHECK(r.n_removed == 1);
+  const quadmesh::QuadMesh expected = grid(2);
+  CHECK(same(m.V, expected.V));
+  CHECK(quad_set(m) == quad_set(expected));
+  CHECK(same(m.curve_edges, expected.curve_edges));
+  CHECK(same(m.corners, expected.corners));
+  CHECK(same(m.vertex_curve, expected.vertex_curve));
+  CHECK(r.old_vertex == std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8, 9});
+}
+
+TEST_CASE("a doublet on a curve or at a corner is kept", "[subdivide]") {
+  quadmesh::QuadMesh m = grid_with_doublet();
+  SECTION("on a feature curve (both its edges are curve edges)") {
+    m.curve_kind.push_back(quadmesh::CurveKind::Feature);
+    const auto n = m.curve_edges.rows();
+    m.curve_edges.conservativeResize(n + 2, 2);
+    m.curve_edges.row(n) << 0, 9;
+    m.curve_edges.row(n + 1) << 9, 4;
+    m.curve_edge_curve.conservativeResize(n + 2);
+    m.curve_edge_curve.tail(2).setConstant(1);
+    m.vertex_curve(9) = m.vertex_curve(4) = 1;
+  }
+  SECTION("with a curve id only") {
+    m.vertex_curve(9) = 0;
+  }
+  SECTION("a corner") {
+    m.corners.conservativeResize(5);
+    m.corners(4) = 9;
+  }
+  const quadmesh::QuadMesh before = m;
+  const subdivide::DoubletRemoval r = subdivide::remove_doublets(m);
+  CHECK(r.n_removed == 0);
+  CHECK(r.n_kept == 1);
+  CHECK(same(m.Q, before.Q));
+  CHECK(same(m.V, before.V));
+  CHECK(same(m.curve_edges, before.curve_edges));
+}
+
+TEST_CASE("valence-2 vertices on the boundary are not doublets", "[subdivide]") {
+  quadmesh::QuadMesh m = grid(2);  // corners 0, 2, 6, 8 have valence 2 and one quad
+  m.curve_edges.resize(0, 2);
+  m.curve_edge_curve.resize(0);
+  m.corners.resize(0);
+  m.vertex_curve.setConstant(-1);
+  const subdivide::DoubletRemoval r = subdivide::remove_doublets(m);
+  CHECK(r.n_removed == 0);
+  CHECK(r.n_kept == 0);
+  CHECK(same(m.Q, grid(2).Q));
+}
+
+TEST_CASE("a doublet whose removal makes another one is dissolved too", "[subdivide]") {
+  quadmesh::QuadMesh m = grid_with_doublet();  // vertex 9 in (9,0,1,4), (9,4,3,0)
+  // Split (9,0,1,4) again through 10: 9 gets valence 3 until 10 is dissolved. 9 comes first
+  // in a pass over the vertices, so a single pass would leave it.
+  split_quad(m, 0, add_vertex(m, 0.75, 0.3));
+  REQUIRE(valid_and_oriented_up(m));
+  const subdivide::DoubletRemoval r = subdivide::remove_doublets(m);
+  CHECK(r.n_removed == 2);
+  CHECK(r.n_kept == 0);
+  CHECK(same(m.V, grid(2).V));
+  CHECK(quad_set(m) == quad_set(grid(2)));
+  CHECK(valid_and_oriented_up(m));
+}
+
+TEST_CASE("a doublet is kept when merging gives a degenerate or an existing quad", "[subdivide]") {
+  quadmesh::QuadMesh m;
+  m.V.resize(5, 3);
+  m.V << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0.45, 0.55, 0;
+  m.vertex_curve = Eigen::VectorXi::Constant(5, -1);
+  m.curve_edges.resize(0, 2);
+  m.curve_edge_curve.resize(0);
+  int expected_kept = 0;
+  SECTION("two quads glued along all four edges: merging repeats a vertex") {
+    m.Q.resize(2, 4);
+    m.Q << 4, 0, 1, 2, 4, 2, 1, 0;
+    expected_kept = 5 - 1;  // every vertex but 3, which is in no quad
+  }
+  SECTION("a closed mesh of three quads: merging gives the third one again") {
+    m.Q.resize(3, 4);
+    m.Q << 0, 3, 2, 1, 4, 0, 1, 2, 4, 2, 3, 0;
+    expected_kept = 3;  // 4, and 1 and 3 (which would merge into a copy of a neighbour)
+  }
+  const quadmesh::QuadMesh before = m;
+  const subdivide::DoubletRemoval r = subdivide::remove_doublets(m);
+  CHECK(r.n_removed == 0);
+  CHECK(r.n_kept == expected_kept);
+  CHECK(same(m.Q, before.Q));
+}
