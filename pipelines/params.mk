@@ -45,6 +45,8 @@ SUBDIV ?= 0
 RESAMPLE ?= 1
 # subdivide: UNTANGLE=0 leaves inverted or badly shaped quads as the layout made them
 UNTANGLE ?= 1
+# subdivide: DOUBLETS=0 keeps the layout's interior valence-2 vertices (two quads sharing two edges)
+DOUBLETS ?= 1
 # render: the model's up axis (z for CAD parts, y for most scans) and the view (auto or AZ,EL)
 RENDER_UP ?= z
 RENDER_VIEW ?= auto
@@ -64,7 +66,8 @@ VIB_ARGS := --iters $(VIB_ITERS) --omega $(VIB_OMEGA) --xi $(VIB_XI) --step-tole
 PARAM_ARGS := $(if $(filter 0 no false,$(RELAX)),--no-relax)
 RENDER_ARGS := --up $(RENDER_UP) --view $(RENDER_VIEW)
 QUAD_ARGS := --resample $(RESAMPLE) $(if $(filter-out 0,$(SUBDIV)),--levels $(SUBDIV)) \
-  $(if $(filter 0 no false,$(UNTANGLE)),--no-untangle)
+  $(if $(filter 0 no false,$(UNTANGLE)),--no-untangle) \
+  $(if $(filter 0 no false,$(DOUBLETS)),--no-doublet-removal)
 
 .PHONY: help
 help:
@@ -73,5 +76,5 @@ help:
 	@echo "  LAMBDA=$(LAMBDA)  QUADS=$(QUADS)  DENSITY=$(DENSITY)  FEATURES=$(FEATURES)"
 	@echo "  FEATURE_ANGLE=$(FEATURE_ANGLE)  CORNER_ANGLE=$(CORNER_ANGLE)  MIN_FRAGMENT=$(MIN_FRAGMENT)  MIN_FEATURE_QUADS=$(MIN_FEATURE_QUADS)"
 	@echo "  STENCIL_CONDITION=$(STENCIL_CONDITION)  DEPENDENCE_TOL=$(DEPENDENCE_TOL)  SOLVER=$(SOLVER)  QE_MODE=$(QE_MODE)  PERSISTENCE=$(PERSISTENCE)"
-	@echo "  REFINE=$(REFINE)  REFINE_MU=$(REFINE_MU)  REPAIR=$(REPAIR)  VIB_ITERS=$(VIB_ITERS)  VIB_OMEGA=$(VIB_OMEGA)  VIB_XI=$(VIB_XI)  VIB_STEP_TOL=$(VIB_STEP_TOL)  RELAX=$(RELAX)  SUBDIV=$(SUBDIV)  RESAMPLE=$(RESAMPLE)  UNTANGLE=$(UNTANGLE)  RENDER_UP=$(RENDER_UP)  RENDER_VIEW=$(RENDER_VIEW)"
+	@echo "  REFINE=$(REFINE)  REFINE_MU=$(REFINE_MU)  REPAIR=$(REPAIR)  VIB_ITERS=$(VIB_ITERS)  VIB_OMEGA=$(VIB_OMEGA)  VIB_XI=$(VIB_XI)  VIB_STEP_TOL=$(VIB_STEP_TOL)  RELAX=$(RELAX)  SUBDIV=$(SUBDIV)  RESAMPLE=$(RESAMPLE)  UNTANGLE=$(UNTANGLE)  DOUBLETS=$(DOUBLETS)  RENDER_UP=$(RENDER_UP)  RENDER_VIEW=$(RENDER_VIEW)"
 	@echo "Targets: all (default), $(STATE)/<stage> for stage in $(STAGES), test, build, deps, clean"

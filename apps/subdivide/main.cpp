@@ -11,6 +11,7 @@
 #include "specquad/core/stage_main.hpp"
 #include "specquad/quadmesh/quad_export.hpp"
 #include "specquad/subdivide/catmull_clark.hpp"
+#include "specquad/subdivide/remove_doublets.hpp"
 #include "specquad/subdivide/resample_layout.hpp"
 #include "specquad/subdivide/untangle.hpp"
 
@@ -20,9 +21,10 @@ namespace {
 
 struct Options {
   std::string in, out;
-  int resample = 0;      ///< N x N samples per cell; 0 = not asked for
-  int levels = 0;        ///< Catmull-Clark levels
-  bool untangle = true;  ///< repair inverted / badly shaped quads locally
+  int resample = 0;             ///< N x N samples per cell; 0 = not asked for
+  int levels = 0;               ///< Catmull-Clark levels
+  bool untangle = true;         ///< repair inverted / badly shaped quads locally
+  bool doublet_removal = true;  ///< dissolve interior valence-2 vertices of the layout
 };
 
 param::CellParameterisation read_parameterisation(const store::StateReader& s) {
@@ -53,6 +55,33 @@ subdivide::ProjectionTarget projection_target(const param::LayoutContext& ctx,
   return t;
 }
 
+/// The surface points of the vertices a doublet removal kept, in their new order.
+void keep_points(const std::vector<int>& old_vertex, subdivide::SurfacePoints& points) {
+  const auto n = static_cast<Eigen::Index>(old_vertex.size());
+  Eigen::VectorXi face(n);
+  Eigen::MatrixXd bary(n, 3);
+  for (Eigen::Index v = 0; v < n; ++v) {
+    face(v) = points.face(old_vertex[v]);
+    bary.row(v) = points.bary.row(old_vertex[v]);
+  }
+  points.face = face;
+  points.bary = bary;
+}
+
+/// Dissolves the layout's doublets when asked and the mesh is the layout itself (one quad per
+/// cell, n == 1); finer resamplings are left as they are.
+subdivide::DoubletRemoval remove_layout_doublets(const Options& o, int n, quadmesh::QuadMesh& m,
+                                                 subdivide::SurfacePoints& points) {
+  if (!o.doublet_removal) return {};
+  if (n > 1) {
+    log_info("subdivide: doublet removal skipped (it applies to the layout, --resample 1, only)");
+    return {};
+  }
+  subdivide::DoubletRemoval r = subdivide::remove_doublets(m);
+  keep_points(r.old_vertex, points);
+  return r;
+}
+
 void write_outputs(const quadmesh::QuadMesh& m, store::StateWriter& state) {
   quadmesh::write_quad_arrays(m, state);
   state.write_file("quad_obj", "quad.obj", quadmesh::quad_obj(m), "obj");
@@ -78,6 +107,8 @@ void run(const Options& o, const std::string& command) {
   const int n = o.resample > 0 ? o.resample : 1;
   subdivide::SurfacePoints points;
   quadmesh::QuadMesh m = subdivide::resample_layout(ctx, p, nodes, n, &points);
+  timer.start("doublets");
+  const subdivide::DoubletRemoval doublets = remove_layout_doublets(o, n, m, points);
   double projection_move = 0.0;
   subdivide::UntangleResult untangled;
   {
@@ -94,9 +125,11 @@ void run(const Options& o, const std::string& command) {
   }
   subdivide::to_input_coordinates(ctx.to_input, m);
 
-  store::StateWriter state(
-      o.out, "subdivide", timer, command,
-      store::Json{{"resample", n}, {"levels", o.levels}, {"untangle", o.untangle}});
+  store::StateWriter state(o.out, "subdivide", timer, command,
+                           store::Json{{"resample", n},
+                                       {"levels", o.levels},
+                                       {"untangle", o.untangle},
+                                       {"doublet_removal", o.doublet_removal}});
   state.add_input_state("param", param_state);
   write_outputs(m, state);
   if (o.levels == 0) {
@@ -112,6 +145,8 @@ void run(const Options& o, const std::string& command) {
   mt["worst_sample_miss"] = points.worst_miss;
   mt["n_samples_interpolated"] = points.n_interpolated;
   mt["max_projection_move"] = projection_move;
+  mt["n_doublets_removed"] = doublets.n_removed;
+  mt["n_doublets_kept"] = doublets.n_kept;
   mt["untangle_moves"] = untangled.n_moves;
   mt["min_scaled_jacobian_before_untangle"] = untangled.min_before;
   mt["min_scaled_jacobian"] = untangled.min_after;
@@ -150,6 +185,10 @@ int main(int argc, char** argv) {
                "point, projected back onto the input (curve vertices along their curve, corners "
                "fixed), keeping a move only if the worst quad around the vertex improves "
                "(default on)");
+  app.add_flag("--doublet-removal,!--no-doublet-removal", o.doublet_removal,
+               "Before Catmull-Clark and untangling, dissolve every interior vertex of valence 2 "
+               "that is not on a curve nor a corner (its two quads become one), repeatedly; only "
+               "on the layout itself (--resample 1) (default on)");
   add_common_options(app);
   return stage_main(app, argc, argv, [&] { run(o, command_line(argc, argv)); });
 }

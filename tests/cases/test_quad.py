@@ -108,6 +108,37 @@ def case_fandisk_featuredist_targets():
     expect(r["size_rms_log2_ratio"] <= 0.25, f"fandisk size fidelity {r['size_rms_log2_ratio']}")
 
 
+def interior_valence_2(report_metrics):
+    """Vertices of valence 2 off the mesh boundary (mesh-report counts curve vertices too)."""
+    h = report_metrics["valence_histogram_interior"]
+    return h[2] if len(h) > 2 else 0
+
+
+def case_beetle_doublets_removed():
+    """beetle at its example parameters has interior valence-2 vertices off its curves in the
+    layout: with --no-doublet-removal they are in the final mesh, by default they are dissolved
+    (one quad fewer each); with --resample 2 removal is skipped. (fandisk and block, the models
+    first meant for this, have none at their example parameters.)"""
+    out, r = quad_chain("beetle", *example_args("beetle"), tag="-doublets", vibration=True)
+    kept = out / "kept"
+    run("subdivide", "--in", out / "param", "--out", kept / "quad", "--no-doublet-removal")
+    run("mesh-report", "--in", kept / "quad", "--out", kept / "report.json", "--quiet")
+    before = json.loads((kept / "report.json").read_text())["metrics"]
+    removed = metrics(out / "quad")["n_doublets_removed"]
+    print(f"beetle: {interior_valence_2(before)} interior valence-2 vertices without doublet "
+          f"removal, {removed} removed, {interior_valence_2(r)} left; {before['n_quads']} -> "
+          f"{r['n_quads']} quads, inverted {before['n_inverted_quads']} -> {r['n_inverted_quads']}")
+    expect(interior_valence_2(before) >= 1, "beetle: no interior valence-2 vertex to remove")
+    expect_equal(metrics(kept / "quad")["n_doublets_removed"], 0, "removed with the option off")
+    expect(removed >= 1, f"beetle: n_doublets_removed {removed}")
+    expect_equal(interior_valence_2(r), 0, "beetle: interior valence-2 vertices left")
+    expect_equal(r["n_quads"], before["n_quads"] - removed, "beetle: one quad fewer per doublet")
+    expect(r["pure_quad"], "beetle: pure quad")
+    fine = out / "r2"
+    run("subdivide", "--in", out / "param", "--out", fine, "--resample", "2")
+    expect_equal(metrics(fine)["n_doublets_removed"], 0, "beetle: removed with --resample 2")
+
+
 def case_rockerarm_runs_through_with_defaults():
     """A part whose creases end inside smooth blends, with every parameter at its default (what
     INPUT=any.obj does): short dangling curves are pruned, free curve ends are not forced minima,
