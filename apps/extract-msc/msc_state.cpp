@@ -98,6 +98,7 @@ void fill_metrics(const MscMetrics& m, const MorseSmaleComplex& msc, store::Json
   j["n_cells_repaired"] = msc.n_cells_repaired;
   j["n_curves_without_saddle"] = msc.n_curves_without_saddle;
   j["n_flat_curve_minima"] = msc.n_flat_curve_minima;
+  j["n_two_arc_extrema"] = msc.n_two_arc_extrema;
   j["warnings"] = msc.warnings;
 }
 

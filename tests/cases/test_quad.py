@@ -106,6 +106,8 @@ def case_fandisk_featuredist_targets():
           f" size fidelity {r['size_rms_log2_ratio']:.3f}")
     expect(r["pure_quad"], "fandisk: pure quad")
     expect(r["size_rms_log2_ratio"] <= 0.25, f"fandisk size fidelity {r['size_rms_log2_ratio']}")
+    expect_equal(r["n_inverted_quads"], 0, "fandisk inverted quads")
+    expect(r["min_scaled_jacobian"] >= 0.3, f"fandisk min scaled Jacobian {r['min_scaled_jacobian']}")
 
 
 def interior_valence_2(report_metrics):

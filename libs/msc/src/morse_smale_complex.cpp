@@ -216,6 +216,48 @@ int repair_flat_curve_minima(const MeshComplex& c, const Eigen::MatrixXd& V,
   return repaired;
 }
 
+/// f at a node: its vertex (minimum), the higher end of its edge (saddle), or the highest corner
+/// of its face (maximum).
+double node_value(const MeshComplex& c, const Eigen::VectorXd& f, const Node& n) {
+  if (n.type == NodeType::Minimum) return f(n.cell);
+  if (n.type == NodeType::Saddle) return std::max(f(c.topo.E(n.cell, 0)), f(c.topo.E(n.cell, 1)));
+  return std::max({f(c.F(n.cell, 0)), f(c.F(n.cell, 1)), f(c.F(n.cell, 2))});
+}
+
+/// The repair rule for an extremum with two arcs: its two cells share both of its sides' far
+/// ends, so the quad mesh gets a doublet (two quads sharing two edges, one with a corner of 180
+/// degrees or more). The extremum is cancelled with the one of its two saddles nearer in f
+/// (never across strata, never a corner). Minima on curves are left to
+/// repair_flat_curve_minima: a boundary minimum has two arcs wherever no interior arc reaches it,
+/// and on a bend that corner is a good one. Returns the number cancelled.
+int repair_two_arc_extrema(const MeshComplex& c, const Eigen::VectorXd& f, DiscreteGradient& g,
+                           MorseSmaleComplex& msc) {
+  std::vector<std::vector<const Arc*>> arcs_of(msc.nodes.size());
+  for (const Arc& a : msc.arcs) arcs_of[a.extremum].push_back(&a);
+  std::vector<char> touched(msc.nodes.size(), 0);
+  int repaired = 0;
+  for (std::size_t n = 0; n < msc.nodes.size(); ++n) {
+    if (arcs_of[n].size() != 2 || touched[n]) continue;
+    if (msc.nodes[n].type == NodeType::Minimum && c.curve_vertex[msc.nodes[n].cell]) continue;
+    const Arc* a0 = arcs_of[n][0];
+    const Arc* a1 = arcs_of[n][1];
+    if (a0->saddle == a1->saddle || touched[a0->saddle] || touched[a1->saddle]) continue;
+    const double fn = node_value(c, f, msc.nodes[n]);
+    const auto gap = [&](const Arc* a) {
+      return std::abs(node_value(c, f, msc.nodes[a->saddle]) - fn);
+    };
+    if (gap(a1) < gap(a0)) std::swap(a0, a1);
+    for (const Arc* a : {a0, a1}) {
+      if (cancel_pair(c, g, msc.nodes[a->saddle].cell, a->cells.front(), a->descending)) {
+        touched[n] = touched[a->saddle] = 1;
+        ++repaired;
+        break;
+      }
+    }
+  }
+  return repaired;
+}
+
 }  // namespace
 
 std::string cell_kind_name(CellKind k) {
@@ -253,8 +295,10 @@ MorseSmaleComplex morse_smale_complex(const MeshComplex& c, const Eigen::VectorX
   for (int round = 0; o.repair && round < 8; ++round) {
     const int repaired = repair_enclosed_extrema(c, g, msc);
     const int flat = repaired == 0 && V ? repair_flat_curve_minima(c, *V, f, g, msc) : 0;
-    if (repaired + flat == 0) break;
-    msc.n_cells_repaired += repaired + flat;
+    const int two_arc = repaired + flat == 0 ? repair_two_arc_extrema(c, f, g, msc) : 0;
+    if (repaired + flat + two_arc == 0) break;
+    msc.n_cells_repaired += repaired + flat + two_arc;
+    msc.n_two_arc_extrema += two_arc;
     msc.n_flat_curve_minima += flat;
     build_complex(c, g, msc);
   }

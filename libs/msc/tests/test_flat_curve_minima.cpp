@@ -92,3 +92,39 @@ TEST_CASE("a curve minimum on a bent stretch keeps its corner", "[msc]") {
   CHECK(m.n_flat_curve_minima == 0);
   CHECK(flat_cells(c, m) == 1);
 }
+
+TEST_CASE("a maximum with two arcs (a doublet of cells) is cancelled", "[msc]") {
+  // f = -(cos 4 pi x + cos 4 pi y) with a bump on the interior saddle at (0.25, 0): the saddle
+  // becomes a maximum with a new saddle on each side, and its only two arcs come from them.
+  const test::PlanarGrid grid = test::planar_grid(40, 0.0);
+  Eigen::MatrixXi edges;
+  std::vector<int> corners;
+  test::grid_curves(grid, edges, corners);
+  const msc::MeshComplex c =
+      msc::mesh_complex(grid.F, static_cast<int>(grid.V.rows()), edges, corners);
+  const double k = 4 * std::numbers::pi;
+  Eigen::VectorXd f(grid.V.rows());
+  for (int v = 0; v < f.size(); ++v) {
+    const double x = grid.V(v, 0), y = grid.V(v, 1);
+    const double bump = std::exp(-(std::pow(x - 0.25, 2) + y * y) / 0.003);
+    f(v) = -(std::cos(k * x) + std::cos(k * y)) + 1.5 * bump;
+  }
+  const auto two_arc_extrema = [&c](const msc::MorseSmaleComplex& m) {  // off the curves
+    std::vector<int> arcs(m.nodes.size(), 0);
+    for (const auto& a : m.arcs) ++arcs[a.extremum];
+    int count = 0;
+    for (std::size_t n = 0; n < m.nodes.size(); ++n)
+      count += arcs[n] == 2 &&
+               !(m.nodes[n].type == msc::NodeType::Minimum && c.curve_vertex[m.nodes[n].cell]);
+    return count;
+  };
+  const auto raw = msc::morse_smale_complex(c, f, {0.0, false}, nullptr, &grid.V);
+  REQUIRE(two_arc_extrema(raw) == 1);
+  const auto fixed = msc::morse_smale_complex(c, f, {0.0, true}, nullptr, &grid.V);
+  CHECK(fixed.n_two_arc_extrema == 1);
+  CHECK(two_arc_extrema(fixed) == 0);
+  CHECK(fixed.cells.size() == 64);
+  for (const auto& cell : fixed.cells) CHECK(cell.kind == msc::CellKind::Quad);
+  const auto metrics = msc::msc_metrics(c, grid.V, fixed);
+  CHECK(metrics.euler_msc == metrics.euler_characteristic);
+}

@@ -84,6 +84,8 @@ struct MorseSmaleComplex {
   /// of which: curve minima with a cell whose both sides at the minimum run along the curve (a
   /// 180-degree corner), cancelled with a curve saddle next to them
   int n_flat_curve_minima = 0;
+  /// of which: extrema with two arcs (a doublet of cells), cancelled with the nearer saddle
+  int n_two_arc_extrema = 0;
   double persistence_threshold = 0.0;  ///< absolute, in units of f
   std::vector<std::string> warnings;   ///< curve stretches where f does not behave, etc.
 };
