@@ -27,6 +27,8 @@ REPAIR ?= 0
 # build-operators
 STENCIL_CONDITION ?= 1e4
 DEPENDENCE_TOL ?= 1e-4
+# curve vertices' fit neighbourhood radius as k R <= CURVE_FIT_RADIUS (0 = grow to 40 points)
+CURVE_FIT_RADIUS ?= 0
 # solve-qe
 SOLVER ?= al-cholmod
 QE_MODE ?= auto
@@ -57,7 +59,8 @@ PREP_ARGS := --mesh $(INPUT) $(WAVE_ARGS) --density $(DENSITY) --feature-angle $
   --refine-mu $(REFINE_MU) $(if $(filter 1 yes true,$(REPAIR)),--repair) \
   $(if $(strip $(FEATURES)),--features $(FEATURES))
 
-OPS_ARGS := --max-stencil-condition $(STENCIL_CONDITION) --dependence-tolerance $(DEPENDENCE_TOL)
+OPS_ARGS := --max-stencil-condition $(STENCIL_CONDITION) --dependence-tolerance $(DEPENDENCE_TOL) \
+  --curve-fit-radius $(CURVE_FIT_RADIUS)
 QE_ARGS := --solver $(SOLVER) --mode $(QE_MODE)
 MSC_ARGS := --persistence $(PERSISTENCE)
 VIB_ARGS := --iters $(VIB_ITERS) --omega $(VIB_OMEGA) --xi $(VIB_XI) --step-tolerance $(VIB_STEP_TOL)
@@ -72,6 +75,6 @@ help:
 	@echo "  MODEL=$(MODEL)  INPUT=$(INPUT)  OUT=$(OUT)"
 	@echo "  LAMBDA=$(LAMBDA)  QUADS=$(QUADS)  DENSITY=$(DENSITY)  FEATURES=$(FEATURES)"
 	@echo "  FEATURE_ANGLE=$(FEATURE_ANGLE)  CORNER_ANGLE=$(CORNER_ANGLE)  MIN_FRAGMENT=$(MIN_FRAGMENT)  MIN_FEATURE_QUADS=$(MIN_FEATURE_QUADS)"
-	@echo "  STENCIL_CONDITION=$(STENCIL_CONDITION)  DEPENDENCE_TOL=$(DEPENDENCE_TOL)  SOLVER=$(SOLVER)  QE_MODE=$(QE_MODE)  PERSISTENCE=$(PERSISTENCE)"
+	@echo "  STENCIL_CONDITION=$(STENCIL_CONDITION)  DEPENDENCE_TOL=$(DEPENDENCE_TOL)  CURVE_FIT_RADIUS=$(CURVE_FIT_RADIUS)  SOLVER=$(SOLVER)  QE_MODE=$(QE_MODE)  PERSISTENCE=$(PERSISTENCE)"
 	@echo "  REFINE=$(REFINE)  REFINE_MU=$(REFINE_MU)  REPAIR=$(REPAIR)  VIB_ITERS=$(VIB_ITERS)  VIB_OMEGA=$(VIB_OMEGA)  VIB_XI=$(VIB_XI)  VIB_STEP_TOL=$(VIB_STEP_TOL)  RELAX=$(RELAX)  SUBDIV=$(SUBDIV)  RESAMPLE=$(RESAMPLE)  UNTANGLE=$(UNTANGLE)  RENDER_UP=$(RENDER_UP)  RENDER_VIEW=$(RENDER_VIEW)"
 	@echo "Targets: all (default), $(STATE)/<stage> for stage in $(STAGES), test, build, deps, clean"

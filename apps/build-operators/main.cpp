@@ -1,6 +1,8 @@
 // build-operators: prep state -> ops state (L_r, mass, frames, derivative stencils, B and C).
 // See PIPELINE.md ("Stages") and docs/DESIGN.md ("The ops state").
 
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 #include "ops_state.hpp"
@@ -45,10 +47,18 @@ void add_options(CLI::App& app, Paths& p, operators::OperatorOptions& o) {
       ->capture_default_str()
       ->check(cli::closed(2, 4));
   app.add_option("--curve-fit-points", o.stencil.curve_fit_points,
-                 "Grow a curve vertex's neighbourhood until it has this many points (vertices; "
-                 "for degree > 2)")
+                 "Grow a curve vertex's neighbourhood by whole rings until it has this many points "
+                 "(vertices; for degree > 2)")
       ->capture_default_str()
       ->check(cli::closed(6, 200, "points"));
+  app.add_option("--curve-fit-radius", o.stencil.curve_fit_radius,
+                 "Wave-number-scaled neighbourhood radius c (dimensionless; 0 = off): a curve "
+                 "vertex's neighbourhood takes a further ring only while k R <= c (R the ring's "
+                 "radius, k = sqrt(-lambda r) the local wave number), from " +
+                     std::to_string(o.stencil.curve_fit_min_points) +
+                     " points up to --curve-fit-points")
+      ->capture_default_str()
+      ->check(cli::closed(0.0, 10.0));
   app.add_option("--dependence-tolerance", o.constraints.dependence_tolerance,
                  "Drop a constraint row whose unit-normalised distance to the span of the rows "
                  "kept before it (dimensionless) is at most this")
@@ -63,12 +73,11 @@ void run(const Paths& p, const operators::OperatorOptions& o, const std::string&
   if (prep.stage() != "prep-features")
     throw InvalidInput(p.in + ": is a " + prep.stage() + " state, expected prep-features");
   const operators::OperatorInput in = operators::read_prep_state(prep);
-  const double lambda = prep.metrics().at("lambda").get<double>();
   const operators::Operators ops = operators::build_operators(in, o, &timer);
 
   store::StateWriter state(p.out, "build-operators", timer, command, operators::parameters_json(o));
   state.add_input_state("prep", prep);
-  operators::write_ops_state(ops, in, lambda, state);
+  operators::write_ops_state(ops, in, state);
   state.timer().stop();
   const auto& m = state.metrics();
   log_info("build-operators: " + std::to_string(m["n_constraints"].get<long>()) + " constraints (" +

@@ -19,10 +19,10 @@ void write_constraints(const CurveConstraints& c, store::StateWriter& state) {
   state.write_array("constraint_normal", store::matrix_to_npy<double>(c.normal));
 }
 
-void fill_metrics(const Operators& ops, const OperatorInput& in, double lambda, store::Json& m) {
+void fill_metrics(const Operators& ops, const OperatorInput& in, store::Json& m) {
   const auto& s = ops.stencils;
   const auto& c = ops.constraints;
-  m["lambda"] = lambda;
+  m["lambda"] = in.lambda;
   m["n_vertices"] = in.V.rows();
   m["n_faces"] = in.F.rows();
   m["nnz_laplacian"] = ops.L.nonZeros();
@@ -36,6 +36,9 @@ void fill_metrics(const Operators& ops, const OperatorInput& in, double lambda, 
   m["n_ill_conditioned_stencils"] = s.n_ill_conditioned;
   m["stencil_condition_max"] = s.max_condition;
   m["stencil_rings_max"] = ops.stencil_rings.size() ? ops.stencil_rings.maxCoeff() : 0;
+  m["curve_fit_points_min"] = s.curve_fit_points_min;
+  m["curve_fit_points_mean"] = s.curve_fit_points_mean;
+  m["curve_fit_points_max"] = s.curve_fit_points_max;
   m["n_clamped_cotangents"] = ops.cot.n_clamped;
   m["vertex_area_min"] = ops.cot.vertex_area.size() ? ops.cot.vertex_area.minCoeff() : 0.0;
 }
@@ -50,6 +53,7 @@ OperatorInput read_prep_state(const store::StateReader& prep) {
   in.curves.curve_edges = store::npy_to_matrix<std::int32_t>(prep.read_array("curve_edges"));
   if (in.curves.curve_edges.size() == 0) in.curves.curve_edges.resize(0, 2);
   in.curves.corners = as_int_vector(prep.read_array("corners"));
+  in.lambda = prep.metrics().at("lambda").get<double>();
   return in;
 }
 
@@ -59,11 +63,11 @@ store::Json parameters_json(const OperatorOptions& o) {
                      {"max_stencil_rings", o.stencil.max_rings},
                      {"curve_fit_degree", o.stencil.curve_fit_degree},
                      {"curve_fit_points", o.stencil.curve_fit_points},
+                     {"curve_fit_radius", o.stencil.curve_fit_radius},
                      {"dependence_tolerance", o.constraints.dependence_tolerance}};
 }
 
-void write_ops_state(const Operators& ops, const OperatorInput& in, double lambda,
-                     store::StateWriter& state) {
+void write_ops_state(const Operators& ops, const OperatorInput& in, store::StateWriter& state) {
   const auto n = static_cast<std::int64_t>(in.V.rows());
   state.write_csr("L", ops.L);
   state.write_csr("W", ops.cot.W);
@@ -79,7 +83,7 @@ void write_ops_state(const Operators& ops, const OperatorInput& in, double lambd
   state.write_csr("Duv", ops.stencils.Duv);
   state.write_csr("Dvv", ops.stencils.Dvv);
   write_constraints(ops.constraints, state);
-  fill_metrics(ops, in, lambda, state.metrics());
+  fill_metrics(ops, in, state.metrics());
 }
 
 }  // namespace specquad::operators

@@ -27,7 +27,7 @@ OPTIONS = {
         "--in": None, "--out": None, "--mass": None,
         "--max-stencil-condition": "dimensionless", "--max-stencil-rings": "rings",
         "--curve-fit-degree": "Degree", "--curve-fit-points": "points",
-        "--dependence-tolerance": "dimensionless",
+        "--curve-fit-radius": "dimensionless", "--dependence-tolerance": "dimensionless",
     },
     "solve-qe": {
         "--in": None, "--out": None, "--lambda": "normalised surface", "--solver": None,
@@ -175,6 +175,8 @@ BAD_VALUES = [
     ("build-operators", "--curve-fit-degree", "5", ["[2, 4]"]),
     ("build-operators", "--curve-fit-points", "5", ["[6, 200] points"]),
     ("build-operators", "--curve-fit-points", "201", ["[6, 200] points"]),
+    ("build-operators", "--curve-fit-radius", "-0.1", ["[0, 10]"]),
+    ("build-operators", "--curve-fit-radius", "11", ["[0, 10]"]),
     ("build-operators", "--dependence-tolerance", "-1e-9", ["[0, 0.5]"]),
     ("build-operators", "--dependence-tolerance", "0.6", ["[0, 0.5]"]),
     ("solve-qe", "--lambda", "0", ["< 0"]),

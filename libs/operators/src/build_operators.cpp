@@ -1,5 +1,7 @@
 #include "specquad/operators/build_operators.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "specquad/core/errors.hpp"
@@ -20,8 +22,10 @@ void check_sizes(const OperatorInput& in) {
 }  // namespace
 
 std::vector<VertexRole> vertex_roles(const std::vector<VertexFan>& fans, const CurveInput& curves,
-                                     int n) {
+                                     double lambda, const Eigen::VectorXd& r) {
+  const int n = static_cast<int>(r.size());
   std::vector<VertexRole> roles(static_cast<std::size_t>(n));
+  for (int v = 0; v < n; ++v) roles[v].wave_number = std::sqrt(std::max(0.0, -lambda * r(v)));
   for (Eigen::Index e = 0; e < curves.curve_edges.rows(); ++e)
     for (int k = 0; k < 2; ++k) roles[curves.curve_edges(e, k)].on_curve = true;
   std::vector<char> corner(static_cast<std::size_t>(n), 0);
@@ -47,7 +51,8 @@ Operators build_operators(const OperatorInput& in, const OperatorOptions& o, Pha
   if (timer) timer->start("local charts and stencils");
   const std::vector<VertexFan> fans = vertex_fans(in.V, in.F);
   out.frames = vertex_frames(in.V, in.F, fans);
-  out.stencils = derivative_stencils(in.V, in.F, fans, vertex_roles(fans, in.curves, n), o.stencil);
+  out.stencils = derivative_stencils(in.V, in.F, fans,
+                                     vertex_roles(fans, in.curves, in.lambda, in.r), o.stencil);
   out.angle_scale.resize(n);
   out.stencil_rings.resize(n);
   for (int v = 0; v < n; ++v) {

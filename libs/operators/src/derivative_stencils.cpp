@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <exception>
 #include <string>
 
@@ -61,6 +62,35 @@ bool compact_interior_fit(const ChartMesh& mesh, int v, const VertexRole& role,
   return false;
 }
 
+/// The largest distance of a chart's points from its centre.
+double chart_radius(const LocalChart& chart) {
+  double r2 = 0.0;
+  for (const Eigen::Vector2d& p : chart.uv) r2 = std::max(r2, p.squaredNorm());
+  return std::sqrt(r2);
+}
+
+/// Whether a curve vertex's fit on `chart` may take the chart `next` grown from it by one ring:
+/// always without a wave-number-scaled radius or below its floor of points, else only while
+/// next's radius R keeps k R <= c (k the vertex's local wave number).
+bool within_wave_radius(const LocalChart& chart, const LocalChart& next, double wave_number,
+                        const StencilOptions& o) {
+  if (!(o.curve_fit_radius > 0.0) || chart.vertices.size() < o.curve_fit_min_points) return true;
+  return wave_number * chart_radius(next) <= o.curve_fit_radius;
+}
+
+/// A curve vertex's neighbourhood for a fit of degree > 2: from two rings, grown by whole rings
+/// up to o.curve_fit_points points (and max_rings), within the wave-number-scaled radius if set.
+LocalChart curve_fit_chart(const ChartMesh& mesh, int v, const VertexRole& role,
+                           const StencilOptions& o, int max_rings) {
+  LocalChart chart = local_chart(mesh, v, 2, role.scaling);
+  while (static_cast<int>(chart.vertices.size()) < o.curve_fit_points && chart.rings < max_rings) {
+    LocalChart next = local_chart(mesh, v, chart.rings + 1, role.scaling);
+    if (!within_wave_radius(chart, next, role.wave_number, o)) break;
+    chart = std::move(next);
+  }
+  return chart;
+}
+
 /// The smallest neighbourhood (starting at the vertex's role's depth) whose fit is well
 /// conditioned: one ring for interior vertices with at least 5 neighbours, two rings on curves
 /// (the paper's "diameter-2" neighbourhoods), more where the fit is ill-conditioned. An interior
@@ -69,7 +99,6 @@ VertexStencil fit_vertex(const ChartMesh& mesh, int v, const VertexRole& role,
                          const StencilOptions& o) {
   const int ring_points = static_cast<int>((*mesh.fans)[v].ring.size());
   const int degree = role.on_curve ? o.curve_fit_degree : 2;
-  const int min_points = degree > 2 ? o.curve_fit_points : 0;
   const int max_rings = degree > 2 ? o.max_rings + 2 : o.max_rings;
   int rings = role.on_curve ? 2 : 1;
   VertexStencil out;
@@ -88,9 +117,9 @@ VertexStencil fit_vertex(const ChartMesh& mesh, int v, const VertexRole& role,
     }
   }
   if (!done) {
-    out.chart = local_chart(mesh, v, rings, role.scaling);
-    while (static_cast<int>(out.chart.vertices.size()) < min_points && rings < max_rings)
-      out.chart = local_chart(mesh, v, ++rings, role.scaling);
+    out.chart = degree > 2 ? curve_fit_chart(mesh, v, role, o, max_rings)
+                           : local_chart(mesh, v, rings, role.scaling);
+    rings = out.chart.rings;
     fit = fit_polynomial(out.chart, degree);
     while (!(fit.condition <= o.max_condition) && rings < max_rings) {
       ++rings;
@@ -115,6 +144,21 @@ VertexStencil fit_vertex(const ChartMesh& mesh, int v, const VertexRole& role,
   std::sort(out.entries.begin(), out.entries.end(),
             [](const auto& a, const auto& b) { return a.first < b.first; });
   return out;
+}
+
+/// Min, mean and max neighbourhood size of the curve vertices' fits into `out`.
+void count_curve_fit_points(const std::vector<VertexStencil>& rows,
+                            const std::vector<VertexRole>& roles, DerivativeStencils& out) {
+  long total = 0, count = 0;
+  for (std::size_t v = 0; v < rows.size(); ++v) {
+    if (!roles[v].on_curve || rows[v].chart.vertices.empty()) continue;
+    const int points = static_cast<int>(rows[v].chart.vertices.size());
+    out.curve_fit_points_min = count ? std::min(out.curve_fit_points_min, points) : points;
+    out.curve_fit_points_max = std::max(out.curve_fit_points_max, points);
+    total += points;
+    ++count;
+  }
+  out.curve_fit_points_mean = count ? static_cast<double>(total) / count : 0.0;
 }
 
 /// The five CSR matrices from the per-vertex rows (all share one sparsity pattern).
@@ -167,6 +211,7 @@ DerivativeStencils derivative_stencils(const Eigen::MatrixXd& V, const Eigen::Ma
     out.n_ill_conditioned += r.condition > o.max_condition;
     out.max_condition = std::max(out.max_condition, r.condition);
   }
+  count_curve_fit_points(rows, roles, out);
   assemble(rows, out);
   out.charts.resize(rows.size());
   for (std::size_t v = 0; v < rows.size(); ++v) out.charts[v] = std::move(rows[v].chart);

@@ -176,3 +176,32 @@ TEST_CASE("valence-4 vertices get compact stencils that stay exact for quadratic
   CHECK(checked == (n - 2) * (n - 2));
   CHECK(ops.stencils.n_enlarged >= n * n);
 }
+
+TEST_CASE("a wave-number-scaled radius limits the curve vertices' neighbourhoods") {
+  // h = 0.1: two rings reach about 0.2 from a boundary vertex, four about 0.4.
+  const auto g = test::planar_grid(20, 0.22);
+  operators::OperatorInput in;
+  in.V = g.V;
+  in.F = g.F;
+  in.r = Eigen::VectorXd::Ones(g.V.rows());
+  test::grid_curves(g, in.curves.curve_edges, in.curves.corners);
+  operators::OperatorOptions o;
+  const auto by_points = operators::build_operators(in, o);
+  CHECK(by_points.stencils.curve_fit_points_min >= o.stencil.curve_fit_points);
+
+  o.stencil.curve_fit_radius = 1.0;
+  in.lambda = -1e-4;  // k R far below c: grown to the same point count as without a radius
+  const auto long_wave = operators::build_operators(in, o);
+  CHECK(long_wave.stencils.curve_fit_points_mean == by_points.stencils.curve_fit_points_mean);
+
+  in.lambda = -400.0;  // k = 20: k R > 1 beyond two rings, so only the floor of points is taken
+  const auto short_wave = operators::build_operators(in, o);
+  const auto& s = short_wave.stencils;
+  CHECK(s.curve_fit_points_min >= static_cast<int>(o.stencil.curve_fit_min_points));
+  CHECK(s.curve_fit_points_max < o.stencil.curve_fit_points);
+  CHECK(s.curve_fit_points_mean < by_points.stencils.curve_fit_points_mean);
+  // Still exact for quadratics: f = x^2/2 has f_uu + f_vv = 1 at every vertex.
+  const Eigen::VectorXd f = 0.5 * g.V.col(0).array().square();
+  const Eigen::VectorXd laplacian = s.Duu * f + s.Dvv * f;
+  CHECK((laplacian.array() - 1.0).abs().maxCoeff() < 1e-9);
+}

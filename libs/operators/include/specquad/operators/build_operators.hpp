@@ -30,6 +30,9 @@ struct OperatorInput {
   Eigen::MatrixXi F;  ///< #F x 3
   Eigen::VectorXd r;  ///< #V density, min 1
   CurveInput curves;
+  /// The QE's lambda (< 0; 0 = unknown): sets the local wave numbers sqrt(-lambda r) that
+  /// --curve-fit-radius scales the curve vertices' neighbourhoods by.
+  double lambda = 0.0;
 };
 
 struct Operators {
@@ -53,8 +56,9 @@ Operators build_operators(const OperatorInput& input, const OperatorOptions& opt
 Eigen::MatrixXd vertex_frames(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                               const std::vector<VertexFan>& fans);
 
-/// How each vertex's chart and stencil are set up, from its fan and the curves.
+/// How each vertex's chart and stencil are set up, from its fan, the curves and the local wave
+/// number sqrt(-lambda r) (r #V, the density).
 std::vector<VertexRole> vertex_roles(const std::vector<VertexFan>& fans, const CurveInput& curves,
-                                     int n_vertices);
+                                     double lambda, const Eigen::VectorXd& r);
 
 }  // namespace specquad::operators

@@ -42,8 +42,17 @@ struct StencilOptions {
   /// Degree of the fit at curve vertices (2 is the paper's quadratic; 4, the default, is exact
   /// for quartics and cuts the constraint rows' truncation error about tenfold). --curve-fit-degree
   int curve_fit_degree = 4;
-  /// A curve vertex's neighbourhood grows until it has this many points (for degree > 2).
+  /// A curve vertex's neighbourhood grows by whole rings until it has this many points (for
+  /// degree > 2). --curve-fit-points
   int curve_fit_points = 40;
+  /// Wave-number-scaled radius c (dimensionless; 0 = off): a curve vertex's neighbourhood then
+  /// takes a further ring only while that ring's radius R keeps k R <= c, k the vertex's local
+  /// wave number (VertexRole::wave_number), between curve_fit_min_points and curve_fit_points.
+  /// --curve-fit-radius
+  double curve_fit_radius = 0.0;
+  /// With curve_fit_radius > 0, a curve vertex's neighbourhood grows to at least this many points
+  /// whatever its radius (a quartic has 15 coefficients).
+  std::size_t curve_fit_min_points = 18;
   /// An interior vertex whose one-ring fit is not well conditioned takes at least this many
   /// points (itself, its one-ring, the nearest second-ring points), more until it is.
   std::size_t compact_fit_points = 8;
@@ -56,6 +65,9 @@ struct DerivativeStencils {
   int n_enlarged = 0;                  ///< fits redone on a larger neighbourhood
   int n_ill_conditioned = 0;           ///< fits still above max_condition at max_rings
   double max_condition = 0.0;          ///< largest condition number of a fit that was kept
+  /// Points in the curve vertices' neighbourhoods (all 0 without curve vertices).
+  int curve_fit_points_min = 0, curve_fit_points_max = 0;
+  double curve_fit_points_mean = 0.0;
 };
 
 /// Per vertex: whether it lies on a boundary/feature curve (two-ring neighbourhood, paper's
@@ -63,6 +75,9 @@ struct DerivativeStencils {
 struct VertexRole {
   bool on_curve = false;
   AngleScaling scaling = AngleScaling::FullTurn;
+  /// Local wave number k = sqrt(-lambda r) of the QE at this vertex (1/length; 0 = unknown, which
+  /// never limits a neighbourhood's radius).
+  double wave_number = 0.0;
 };
 
 /// Computes all stencils. V (#V x 3), F (#F x 3), fans from vertex_fans(V, F), roles (#V).
