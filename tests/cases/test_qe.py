@@ -6,13 +6,13 @@ from harness import expect, expect_equal, load_npy, metrics, run
 import harness
 
 
-def pipeline(model, lam, *prep_args, solver=None, mesh=None):
+def pipeline(model, lam, *prep_args, solver=None, mesh=None, ops_args=()):
     """prep -> ops -> qe into this case's directory; returns the three state paths."""
     out = harness.OUT / f"{model}{lam:.0f}".replace("-", "m")
     prep, ops, qe = out / "prep", out / "ops", out / "qe"
     run("prep-features", "--mesh", mesh or harness.example(model), "--out", prep,
         "--lambda", lam, *prep_args)
-    run("build-operators", "--in", prep, "--out", ops)
+    run("build-operators", "--in", prep, "--out", ops, *ops_args)
     run("solve-qe", "--in", ops, "--out", qe, *(["--solver", solver] if solver else []))
     return prep, ops, qe
 
@@ -30,9 +30,9 @@ def shape_error(f, g, w):
     return c, err
 
 
-def check_square_eigenvalue(n):
+def check_square_eigenvalue(n, *ops_args):
     k = n * math.pi
-    prep, ops, qe = pipeline("square", -k * k)
+    prep, ops, qe = pipeline("square", -k * k, ops_args=ops_args)
     V, f, w = array(prep, "V"), array(qe, "f"), array(ops, "vertex_area")
     a = -1.0 / (k * k * math.cos(k))
     g = [a * (math.cos(k * V[3 * i]) + math.cos(k * V[3 * i + 1])) for i in range(len(f))]
@@ -57,6 +57,12 @@ def case_square_n5_matches_analytic_qe():
                           "~1% at k h = 0.32 (docs/DESIGN.md, 'QE accuracy')")
 def case_square_n6_matches_analytic_qe():
     check_square_eigenvalue(6)
+
+
+def case_square_n6_matches_analytic_qe_with_wave_scaled_fit_radius():
+    """Curve fits within k R <= 1.4 keep three rings at n = 6 (0.76%; not the default: see
+    docs/DESIGN.md, 'QE accuracy')."""
+    check_square_eigenvalue(6, "--curve-fit-radius", "1.4")
 
 
 def case_solvers_agree_on_star():
