@@ -1,6 +1,8 @@
 """The quasi-eigenfunction on examples/square against the analytic QE of paper eq. 7, the two
 solvers against each other, and the eigen mode on a sphere (QE issue, 'What must be shown')."""
 import math
+import shutil
+import subprocess
 
 from harness import expect, expect_equal, load_npy, metrics, run
 import harness
@@ -63,6 +65,60 @@ def case_square_n6_matches_analytic_qe_with_wave_scaled_fit_radius():
     """Curve fits within k R <= 1.4 keep three rings at n = 6 (0.76%; not the default: see
     docs/DESIGN.md, 'QE accuracy')."""
     check_square_eigenvalue(6, "--curve-fit-radius", "1.4")
+
+
+def gmsh_square(h, path):
+    """examples/square's kind of mesh (gmsh Frontal-Delaunay, uniform edge h) written as OFF."""
+    geo = path.with_suffix(".geo")
+    geo.write_text('SetFactory("OpenCASCADE");\nRectangle(1) = {-1, -1, 0, 2, 2};\n'
+                   "Mesh.Algorithm = 6;\nMesh.CharacteristicLengthMin = h;\n"
+                   "Mesh.CharacteristicLengthMax = h;\nMesh.MshFileVersion = 2.2;\n"
+                   "General.NumThreads = 1;\n")
+    msh = path.with_suffix(".msh")
+    subprocess.run(["gmsh", str(geo), "-2", "-setnumber", "h", str(h), "-o", str(msh)],
+                   check=True, capture_output=True)
+    lines = msh.read_text().split("\n")
+    i = lines.index("$Nodes")
+    ids, xy = {}, []
+    for k in range(int(lines[i + 1])):
+        t = lines[i + 2 + k].split()
+        ids[int(t[0])] = k
+        xy.append((float(t[1]), float(t[2])))
+    j = lines.index("$Elements")
+    tris = []
+    for k in range(int(lines[j + 1])):
+        t = lines[j + 2 + k].split()
+        if t[1] == "2":
+            a, b, c = (ids[int(x)] for x in t[-3:])
+            (xa, ya), (xb, yb), (xc, yc) = xy[a], xy[b], xy[c]
+            tris.append((a, c, b) if (xb - xa) * (yc - ya) < (yb - ya) * (xc - xa) else (a, b, c))
+    path.write_text(f"OFF\n{len(xy)} {len(tris)} 0\n" + "".join(f"{x!r} {y!r} 0\n" for x, y in xy)
+                    + "".join(f"3 {a} {b} {c}\n" for a, b, c in tris))
+    return path
+
+
+def case_square_n6_converges_under_uniform_refinement():
+    """n = 6 misses 1% on the shipped mesh (k h = 0.32); on the same kind of mesh with h halved the
+    shape error must fall below 0.5% and the amplitude ratio approach 1 (bench/RESULTS.md has the
+    third level: 1.36% -> 0.27% -> 0.12%, c 0.975 -> 0.997 -> 0.998)."""
+    if shutil.which("gmsh") is None:
+        expect(False, "gmsh is not installed (scripts/install-deps.sh installs it)")
+        return
+    k = 6 * math.pi
+    fine = gmsh_square(0.0086, harness.OUT / "square-0.0086.off")
+    _, _, coarse_qe = pipeline("square", -k * k, "--refine", "none")
+    prep, ops, qe = pipeline("squarefine", -k * k, "--refine", "none", mesh=fine)
+    a = -1.0 / (k * k * math.cos(k))
+    errors = []
+    for p, o, q in ((coarse_qe.parent / "prep", coarse_qe.parent / "ops", coarse_qe), (prep, ops, qe)):
+        V, f, w = array(p, "V"), array(q, "f"), array(o, "vertex_area")
+        g = [a * (math.cos(k * V[3 * i]) + math.cos(k * V[3 * i + 1])) for i in range(len(f))]
+        errors.append(shape_error(f, g, w))
+    (c0, e0), (c1, e1) = errors
+    print(f"square n=6: shape error {e0:.4f} (c {c0:.3f}) at h 0.0172, {e1:.4f} (c {c1:.3f}) at 0.0086")
+    expect(e1 <= 0.005, f"n=6 at h 0.0086: shape error {e1:.4f} > 0.5%")
+    expect(e1 < e0 / 3, f"n=6: shape error {e0:.4f} -> {e1:.4f}, not converging")
+    expect(abs(c1 - 1) < abs(c0 - 1), f"n=6: amplitude ratio {c0:.3f} -> {c1:.3f}")
 
 
 def case_solvers_agree_on_star():
