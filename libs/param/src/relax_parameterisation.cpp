@@ -22,16 +22,6 @@ Eigen::VectorXi int_vector(const store::StateReader& s, const std::string& name)
   return int_matrix(s, name, 1).reshaped();
 }
 
-/// For each node, one (cell, corner) where it sits.
-std::vector<std::pair<int, int>> node_corners(const LayoutContext& ctx) {
-  std::vector<std::pair<int, int>> at(ctx.node_type.size(), {-1, -1});
-  for (Eigen::Index c = 0; c < ctx.layout.cell_nodes.rows(); ++c)
-    for (int k = 0; k < 4; ++k)
-      if (at[ctx.layout.cell_nodes(c, k)].first < 0)
-        at[ctx.layout.cell_nodes(c, k)] = {static_cast<int>(c), k};
-  return at;
-}
-
 /// The curve each arc runs along: every subdivision edge of its path halves a curve edge of one
 /// curve (descending arcs on curves, by the stratified gradient); -1 otherwise.
 std::vector<int> arc_curves(const LayoutContext& ctx, const std::vector<std::vector<int>>& paths) {
