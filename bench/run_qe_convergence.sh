@@ -26,17 +26,10 @@ for lam in -157.91367041742973 -355.30575843921689 -400; do
   run_level $lam L$lam-2 $mu2
 done
 /usr/bin/python3 - $root <<'PY'
-import json, math, struct, sys
+import json, math, sys
+sys.path.insert(0, "bench")
+from square_qe import analytic_shape_error, npy
 root = sys.argv[1]
-def npy(path):
-    data = open(path, "rb").read()
-    hlen = struct.unpack("<H", data[8:10])[0]
-    header = eval(data[10:10 + hlen].decode("latin1"))
-    n = 1
-    for s in header["shape"]:
-        n *= s
-    fmt = {"<f8": "d", "<i4": "i"}[header["descr"]]
-    return list(struct.unpack("<" + fmt * n, data[10 + hlen:10 + hlen + n * struct.calcsize(fmt)]))
 def nodes(d):
     m = json.load(open(d + "/msc/manifest.json"))["metrics"]
     return m["n_minima"] + m["n_saddles"] + m["n_maxima"]
@@ -48,14 +41,10 @@ for lam in ["-157.91367041742973", "-355.30575843921689", "-400"]:
     prev = None
     for level in range(3):
         d = f"{root}/L{lam}-{level}"
-        V = npy(d + "/prep/V.npy"); f = npy(d + "/qe/f.npy"); w = npy(d + "/ops/vertex_area.npy")
+        f = npy(d + "/qe/f.npy")
         cell = "-"
         if exact:
-            a = -1 / (k * k * math.cos(k))
-            g = [a * (math.cos(k * V[3 * i]) + math.cos(k * V[3 * i + 1])) for i in range(len(f))]
-            fg = sum(wi * x * y for wi, x, y in zip(w, f, g)); gg = sum(wi * y * y for wi, y in zip(w, g))
-            c = fg / gg
-            err = math.sqrt(sum(wi * (x - c * y) ** 2 for wi, x, y in zip(w, f, g)) / (c * c * gg))
+            err, c = analytic_shape_error(d, n)
             cell = f"{100 * err:.2f}% ({c:.3f})"
         change = "-"
         if prev is not None:  # refinement keeps earlier vertices first: compare on them

@@ -60,28 +60,15 @@ for n in 4 5 6; do
   done
 done
 /usr/bin/python3 - $root <<'PY'
-import math, struct, sys
+import sys
+sys.path.insert(0, "bench")
+from square_qe import analytic_shape_error, npy
 root = sys.argv[1]
-def npy(path):
-    data = open(path, "rb").read()
-    hlen = struct.unpack("<H", data[8:10])[0]
-    header = eval(data[10:10 + hlen].decode("latin1"))
-    count = 1
-    for s in header["shape"]:
-        count *= s
-    fmt = {"<f8": "d", "<i4": "i"}[header["descr"]]
-    return struct.unpack("<" + fmt * count, data[10 + hlen:10 + hlen + count * struct.calcsize(fmt)])
 print("| n | h | vertices | shape error | c |")
 print("|---:|---:|---:|---:|---:|")
 for n in (4, 5, 6):
-    k = n * math.pi
-    a = -1 / (k * k * math.cos(k))
     for h in ("0.0172", "0.0086", "0.0043"):
         d = f"{root}/n{n}-h{h}"
-        V, f, w = npy(d + "/prep/V.npy"), npy(d + "/qe/f.npy"), npy(d + "/ops/vertex_area.npy")
-        g = [a * (math.cos(k * V[3 * i]) + math.cos(k * V[3 * i + 1])) for i in range(len(f))]
-        fg = sum(wi * x * y for wi, x, y in zip(w, f, g)); gg = sum(wi * y * y for wi, y in zip(w, g))
-        c = fg / gg
-        err = math.sqrt(sum(wi * (x - c * y) ** 2 for wi, x, y in zip(w, f, g)) / (c * c * gg))
-        print(f"| {n} | {h} | {len(f)} | {100 * err:.2f}% | {c:.3f} |")
+        err, c = analytic_shape_error(d, n)
+        print(f"| {n} | {h} | {len(npy(d + '/qe/f.npy'))} | {100 * err:.2f}% | {c:.3f} |")
 PY
