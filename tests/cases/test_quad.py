@@ -136,9 +136,27 @@ def case_beetle_doublets_removed():
     expect_equal(interior_valence_2(r), 0, "beetle: interior valence-2 vertices left")
     expect_equal(r["n_quads"], before["n_quads"] - removed, "beetle: one quad fewer per doublet")
     expect(r["pure_quad"], "beetle: pure quad")
+    expect_equal(r["n_inverted_quads"], 0, "beetle inverted quads")  # 3 before the MSC repairs
     fine = out / "r2"
     run("subdivide", "--in", out / "param", "--out", fine, "--resample", "2")
     expect_equal(metrics(fine)["n_doublets_removed"], 0, "beetle: removed with --resample 2")
+
+
+def case_bunny_holes_without_needle_fans():
+    """The scan's holes zigzag: judged per edge they were 111 corners, every one a forced node
+    ringed by needle quads (34 inverted). Judged at the element size a few corners remain, and
+    with the MSC repairs no quad is inverted."""
+    out, r = quad_chain("bunny", *example_args("bunny"), vibration=True)
+    prep = metrics(out / "prep")
+    print(f"bunny: {prep['n_corners']} corners ({prep['n_corners_thinned']} thinned), "
+          f"{r['n_quads']} quads, {r['n_singularities']} singularities, {r['n_inverted_quads']} "
+          f"inverted, min SJ {r['min_scaled_jacobian']:.3f}, Hausdorff "
+          f"{r['hausdorff_fraction_of_diagonal']:.4f}")
+    expect(prep["n_corners_thinned"] >= 80, f"bunny: {prep['n_corners_thinned']} corners thinned")
+    expect(r["pure_quad"], "bunny: pure quad")
+    expect_equal(r["n_inverted_quads"], 0, "bunny inverted quads")
+    expect(r["hausdorff_fraction_of_diagonal"] < 0.025,
+           f"bunny Hausdorff {r['hausdorff_fraction_of_diagonal']}")
 
 
 def case_rockerarm_runs_through_with_defaults():
