@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "cell_values.hpp"
 #include "ms_cells.hpp"
 #include "specquad/core/errors.hpp"
 
@@ -198,10 +199,7 @@ int repair_flat_curve_minima(const MeshComplex& c, const Eigen::MatrixXd& V,
     if (!curve_saddle(c, msc, s0) || !curve_saddle(c, msc, s1)) continue;
     if (touched[m] || touched[s0] || touched[s1]) continue;  // the complex changed there
     if (corner_angle_deg(c, V, msc, m, s0, s1) <= kFlatCornerDeg) continue;
-    const auto rise = [&](int s) {
-      const Eigen::Index a = c.topo.E(msc.nodes[s].cell, 0), b = c.topo.E(msc.nodes[s].cell, 1);
-      return std::max(f(a), f(b)) - f(v);
-    };
+    const auto rise = [&](int s) { return detail::edge_value(c, f, msc.nodes[s].cell) - f(v); };
     int first = s0, second = s1;
     if (rise(s1) < rise(s0)) std::swap(first, second);
     for (int s : {first, second}) {
@@ -220,8 +218,8 @@ int repair_flat_curve_minima(const MeshComplex& c, const Eigen::MatrixXd& V,
 /// of its face (maximum).
 double node_value(const MeshComplex& c, const Eigen::VectorXd& f, const Node& n) {
   if (n.type == NodeType::Minimum) return f(n.cell);
-  if (n.type == NodeType::Saddle) return std::max(f(c.topo.E(n.cell, 0)), f(c.topo.E(n.cell, 1)));
-  return std::max({f(c.F(n.cell, 0)), f(c.F(n.cell, 1)), f(c.F(n.cell, 2))});
+  if (n.type == NodeType::Saddle) return detail::edge_value(c, f, n.cell);
+  return detail::face_value(c, f, n.cell);
 }
 
 /// The repair rule for an extremum with two arcs: its two cells share both of its sides' far

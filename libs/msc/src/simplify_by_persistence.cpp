@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <tuple>
 
+#include "cell_values.hpp"
 #include "specquad/msc/morse_smale_complex.hpp"
 
 namespace specquad::msc {
@@ -20,16 +21,12 @@ struct Candidate {
   }
 };
 
-double face_value(const MeshComplex& c, const Eigen::VectorXd& f, int t) {
-  return std::max({f(c.F(t, 0)), f(c.F(t, 1)), f(c.F(t, 2))});
-}
-
 void minimum_candidates(const MeshComplex& c, const Eigen::VectorXd& f, const DiscreteGradient& g,
                         int s, std::vector<Candidate>& out) {
   const int a = c.topo.E(s, 0), b = c.topo.E(s, 1);
   const int ma = descend(c, g, a).back(), mb = descend(c, g, b).back();
   if (ma == mb) return;  // two paths to one minimum: not cancellable
-  const double value = std::max(f(a), f(b));
+  const double value = detail::edge_value(c, f, s);
   for (auto [start, m] : {std::pair{a, ma}, std::pair{b, mb}}) {
     if (c.corner[m] || c.curve_vertex[m] != c.curve_edge[s]) continue;  // stay within strata
     out.push_back({value - f(m), s, true, start, m});
@@ -42,9 +39,9 @@ void maximum_candidates(const MeshComplex& c, const Eigen::VectorXd& f, const Di
   const int t1 = c.topo.EF(s, 0), t2 = c.topo.EF(s, 1);
   const int M1 = ascend(c, g, t1).back(), M2 = ascend(c, g, t2).back();
   if (M1 == M2) return;
-  const double value = std::max(f(c.topo.E(s, 0)), f(c.topo.E(s, 1)));
+  const double value = detail::edge_value(c, f, s);
   for (auto [start, M] : {std::pair{t1, M1}, std::pair{t2, M2}})
-    out.push_back({face_value(c, f, M) - value, s, false, start, M});
+    out.push_back({detail::face_value(c, f, M) - value, s, false, start, M});
 }
 
 void reverse_descending(const MeshComplex& c, DiscreteGradient& g, int s, int start) {
