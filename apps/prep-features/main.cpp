@@ -43,6 +43,11 @@ void add_options(CLI::App& app, Paths& p, prep::PrepOptions& o) {
                  "shorter than this many local quad edges (pi/sqrt(-lambda r)); 0 keeps them")
       ->capture_default_str()
       ->check(cli::closed(0.0, 100.0, "quad edges"));
+  app.add_option("--min-feature-separation", o.min_feature_separation,
+                 "Drop feature curves that run closer than this many local quad edges to other "
+                 "curves along their whole length (a crease beside a boundary); 0 keeps them")
+      ->capture_default_str()
+      ->check(cli::closed(0.0, 10.0, "quad edges"));
   app.add_option("--corner-window", o.corner_window,
                  "Keep an angle corner only if the curve turns by more than --corner-angle "
                  "between the points this many local quad edges before and after it, and no "

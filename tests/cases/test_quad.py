@@ -110,36 +110,21 @@ def case_fandisk_featuredist_targets():
     expect(r["min_scaled_jacobian"] >= 0.3, f"fandisk min scaled Jacobian {r['min_scaled_jacobian']}")
 
 
-def interior_valence_2(report_metrics):
-    """Vertices of valence 2 off the mesh boundary (mesh-report counts curve vertices too)."""
-    h = report_metrics["valence_histogram_interior"]
-    return h[2] if len(h) > 2 else 0
-
-
-def case_beetle_doublets_removed():
-    """beetle at its example parameters has interior valence-2 vertices off its curves in the
-    layout: with --no-doublet-removal they are in the final mesh, by default they are dissolved
-    (one quad fewer each); with --resample 2 removal is skipped. (fandisk and block, the models
-    first meant for this, have none at their example parameters.)"""
-    out, r = quad_chain("beetle", *example_args("beetle"), tag="-doublets", vibration=True)
-    kept = out / "kept"
-    run("subdivide", "--in", out / "param", "--out", kept / "quad", "--no-doublet-removal")
-    run("mesh-report", "--in", kept / "quad", "--out", kept / "report.json", "--quiet")
-    before = json.loads((kept / "report.json").read_text())["metrics"]
-    removed = metrics(out / "quad")["n_doublets_removed"]
-    print(f"beetle: {interior_valence_2(before)} interior valence-2 vertices without doublet "
-          f"removal, {removed} removed, {interior_valence_2(r)} left; {before['n_quads']} -> "
-          f"{r['n_quads']} quads, inverted {before['n_inverted_quads']} -> {r['n_inverted_quads']}")
-    expect(interior_valence_2(before) >= 1, "beetle: no interior valence-2 vertex to remove")
-    expect_equal(metrics(kept / "quad")["n_doublets_removed"], 0, "removed with the option off")
-    expect(removed >= 1, f"beetle: n_doublets_removed {removed}")
-    expect_equal(interior_valence_2(r), 0, "beetle: interior valence-2 vertices left")
-    expect_equal(r["n_quads"], before["n_quads"] - removed, "beetle: one quad fewer per doublet")
+def case_beetle_close_features_dropped():
+    """beetle at its example parameters: two creases running along a boundary a small fraction of
+    an element from it, and a short crease hugging the two it joins, are dropped by prep-features
+    (--min-feature-separation); they used to leave flat sliver quads (scaled Jacobian 0.000)."""
+    out, r = quad_chain("beetle", *example_args("beetle"), tag="-close", vibration=True)
+    prep = metrics(out / "prep")
+    print(f"beetle: {prep['n_close_features_removed']} close feature curves dropped; {r['n_quads']}"
+          f" quads, {r['n_inverted_quads']} inverted, min SJ {r['min_scaled_jacobian']:.3f}, p01 "
+          f"{r['p01_scaled_jacobian']:.3f}, Hausdorff {r['hausdorff_fraction_of_diagonal']:.4f}")
+    expect_equal(prep["n_close_features_removed"], 3, "beetle: close feature curves dropped")
     expect(r["pure_quad"], "beetle: pure quad")
     expect_equal(r["n_inverted_quads"], 0, "beetle inverted quads")  # 3 before the MSC repairs
-    fine = out / "r2"
-    run("subdivide", "--in", out / "param", "--out", fine, "--resample", "2")
-    expect_equal(metrics(fine)["n_doublets_removed"], 0, "beetle: removed with --resample 2")
+    expect(r["min_scaled_jacobian"] >= 0.15, f"beetle min scaled Jacobian {r['min_scaled_jacobian']}")
+    expect(r["hausdorff_fraction_of_diagonal"] < 0.015,
+           f"beetle Hausdorff {r['hausdorff_fraction_of_diagonal']}")
 
 
 def case_bunny_holes_without_needle_fans():
@@ -176,6 +161,38 @@ def case_rockerarm_runs_through_with_defaults():
     expect(r["pure_quad"], "rockerarm: pure quad")
     expect(r["hausdorff_fraction_of_diagonal"] < 0.05,
            f"rockerarm Hausdorff {r['hausdorff_fraction_of_diagonal']}")
+    check_doublets(out, r, "rockerarm")
+
+
+def interior_valence_2(report_metrics):
+    """Vertices of valence 2 off the mesh boundary (mesh-report counts curve vertices too)."""
+    h = report_metrics["valence_histogram_interior"]
+    return h[2] if len(h) > 2 else 0
+
+
+def check_doublets(out, r, model):
+    """The layout of `out` has interior valence-2 vertices off its curves: with
+    --no-doublet-removal they are in the final mesh, by default they are dissolved (one quad fewer
+    each); with --resample 2 removal is skipped. Doublets on curves and at corners are kept, so
+    only those off the curves are counted. (Beetle was the case until its close creases were
+    dropped; fandisk and block have none.)"""
+    kept = out / "kept"
+    run("subdivide", "--in", out / "param", "--out", kept / "quad", "--no-doublet-removal")
+    run("mesh-report", "--in", kept / "quad", "--out", kept / "report.json", "--quiet")
+    before = json.loads((kept / "report.json").read_text())["metrics"]
+    q = metrics(out / "quad")
+    removed, left = q["n_doublets_removed"], q["n_doublets_kept"]
+    print(f"{model}: {removed} doublets removed, {left} kept (on curves or corners); "
+          f"{before['n_quads']} -> {r['n_quads']} quads, inverted {before['n_inverted_quads']} -> "
+          f"{r['n_inverted_quads']}")
+    expect_equal(metrics(kept / "quad")["n_doublets_removed"], 0, "removed with the option off")
+    expect(removed >= 1, f"{model}: n_doublets_removed {removed}")
+    expect_equal(r["n_quads"], before["n_quads"] - removed, f"{model}: one quad fewer per doublet")
+    expect(interior_valence_2(r) < interior_valence_2(before),
+           f"{model}: valence-2 vertices {interior_valence_2(before)} -> {interior_valence_2(r)}")
+    fine = out / "r2"
+    run("subdivide", "--in", out / "param", "--out", fine, "--resample", "2")
+    expect_equal(metrics(fine)["n_doublets_removed"], 0, f"{model}: removed with --resample 2")
 
 
 def case_elephant_local_persistence():

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <numeric>
 #include <set>
 #include <utility>
@@ -56,6 +57,62 @@ double mean_over(const Eigen::VectorXd& at, const std::vector<int>& chain) {
   return n ? sum / static_cast<double>(n) : 0.0;
 }
 
+/// Distance from p to the segment [a, b].
+double segment_distance(const Eigen::RowVector3d& p, const Eigen::RowVector3d& a,
+                        const Eigen::RowVector3d& b) {
+  const Eigen::RowVector3d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+/// The points of a chain at which its distance to other curves is measured: its interior vertices
+/// and its edges' midpoints (ends excluded: they lie on the curves it meets), with the vertex whose
+/// `separation` applies.
+std::vector<std::pair<Eigen::RowVector3d, int>> probe_points(const Eigen::MatrixXd& V,
+                                                             const std::vector<int>& chain) {
+  std::vector<std::pair<Eigen::RowVector3d, int>> out;
+  for (std::size_t k = 1; k < chain.size(); ++k) {
+    out.emplace_back(0.5 * (V.row(chain[k - 1]) + V.row(chain[k])), chain[k]);
+    if (k + 1 < chain.size()) out.emplace_back(V.row(chain[k]), chain[k]);
+  }
+  return out;
+}
+
+/// max over the probe points of curve c of (distance to the nearest edge of another curve) /
+/// separation at that point; below 1 means c runs closer to other curves than `separation`
+/// everywhere.
+double closeness_ratio(const Eigen::MatrixXd& V, const FeatureGraph& g, int c,
+                       const Eigen::VectorXd& separation) {
+  double worst = 0.0;
+  for (const auto& [p, v] : probe_points(V, g.curves[c])) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (int o = 0; o < g.n_curves(); ++o) {
+      if (o == c) continue;
+      const auto& chain = g.curves[o];
+      for (std::size_t k = 1; k < chain.size(); ++k)
+        nearest = std::min(nearest, segment_distance(p, V.row(chain[k - 1]), V.row(chain[k])));
+    }
+    worst = std::max(worst, nearest / separation(v));
+    if (worst >= 1.0) return worst;
+  }
+  return worst;
+}
+
+/// The removable curve lying closest to other curves along its whole length, if any lies within
+/// `separation`: -1 if none. One per round, so that of two curves that shadow each other one stays.
+int closest_shadowed_curve(const Eigen::MatrixXd& V, const FeatureGraph& g,
+                           const Eigen::VectorXd& separation, const EdgeSet& protected_edges) {
+  int best = -1;
+  double best_ratio = 1.0;
+  for (int c = 0; c < g.n_curves(); ++c) {
+    if (!removable(g, c, protected_edges)) continue;
+    const double ratio = closeness_ratio(V, g, c, separation);
+    if (ratio < best_ratio) best_ratio = ratio, best = c;
+  }
+  return best;
+}
+
 /// Curves to remove in this round: short dangling curves and short isolated groups.
 std::vector<char> curves_to_remove(const Eigen::MatrixXd& V, const FeatureGraph& g,
                                    const Eigen::VectorXd& min_length,
@@ -95,6 +152,40 @@ std::vector<char> curves_to_remove(const Eigen::MatrixXd& V, const FeatureGraph&
   return remove;
 }
 
+/// The graph without the curves marked in `remove`, rebuilt (corner angle, smooth vertices as in
+/// prune_short_features); adds what went to `rep`.
+FeatureGraph without_curves(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                            const FeatureGraph& g, const std::vector<char>& remove,
+                            double corner_angle_deg, const std::vector<int>& smooth_vertices,
+                            PruneReport& rep) {
+  EdgeSet gone;
+  for (int c = 0; c < g.n_curves(); ++c) {
+    if (!remove[c]) continue;
+    ++rep.n_curves_removed;
+    rep.length_removed += curve_length(V, g.curves[c]);
+    for (std::size_t k = 1; k < g.curves[c].size(); ++k)
+      gone.insert(ordered(g.curves[c][k - 1], g.curves[c][k]));
+  }
+  std::vector<int> rows;
+  for (Eigen::Index k = 0; k < g.curve_edges.rows(); ++k)
+    if (!gone.count(ordered(g.curve_edges(k, 0), g.curve_edges(k, 1))))
+      rows.push_back(static_cast<int>(k));
+  rep.n_edges_removed += static_cast<int>(g.curve_edges.rows()) - static_cast<int>(rows.size());
+  Eigen::MatrixXi kept(static_cast<Eigen::Index>(rows.size()), 2);
+  std::vector<CurveKind> kinds;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    kept.row(static_cast<Eigen::Index>(i)) = g.curve_edges.row(rows[i]);
+    kinds.push_back(g.edge_kind[rows[i]]);
+  }
+  return build_feature_graph(V, F, kept, kinds, {}, corner_angle_deg, smooth_vertices);
+}
+
+EdgeSet edge_set(const std::vector<std::array<int, 2>>& edges) {
+  EdgeSet out;
+  for (const auto& [a, b] : edges) out.insert(ordered(a, b));
+  return out;
+}
+
 }  // namespace
 
 FeatureGraph prune_short_features(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
@@ -105,33 +196,33 @@ FeatureGraph prune_short_features(const Eigen::MatrixXd& V, const Eigen::MatrixX
   PruneReport local;
   PruneReport& rep = report ? *report : local;
   rep = PruneReport{};
-  EdgeSet protect;
-  for (const auto& [a, b] : protected_edges) protect.insert(ordered(a, b));
+  const EdgeSet protect = edge_set(protected_edges);
   FeatureGraph g = graph;
   if (min_length.size() != V.rows() || !(min_length.maxCoeff() > 0)) return g;
   while (true) {
     const std::vector<char> remove = curves_to_remove(V, g, min_length, protect);
     if (std::find(remove.begin(), remove.end(), 1) == remove.end()) return g;
-    EdgeSet gone;
-    for (int c = 0; c < g.n_curves(); ++c) {
-      if (!remove[c]) continue;
-      ++rep.n_curves_removed;
-      rep.length_removed += curve_length(V, g.curves[c]);
-      for (std::size_t k = 1; k < g.curves[c].size(); ++k)
-        gone.insert(ordered(g.curves[c][k - 1], g.curves[c][k]));
-    }
-    std::vector<int> rows;
-    for (Eigen::Index k = 0; k < g.curve_edges.rows(); ++k)
-      if (!gone.count(ordered(g.curve_edges(k, 0), g.curve_edges(k, 1))))
-        rows.push_back(static_cast<int>(k));
-    rep.n_edges_removed += static_cast<int>(g.curve_edges.rows()) - static_cast<int>(rows.size());
-    Eigen::MatrixXi kept(static_cast<Eigen::Index>(rows.size()), 2);
-    std::vector<CurveKind> kinds;
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      kept.row(static_cast<Eigen::Index>(i)) = g.curve_edges.row(rows[i]);
-      kinds.push_back(g.edge_kind[rows[i]]);
-    }
-    g = build_feature_graph(V, F, kept, kinds, {}, corner_angle_deg, smooth_vertices);
+    g = without_curves(V, F, g, remove, corner_angle_deg, smooth_vertices, rep);
+  }
+}
+
+FeatureGraph prune_close_features(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                                  const FeatureGraph& graph, const Eigen::VectorXd& separation,
+                                  const std::vector<std::array<int, 2>>& protected_edges,
+                                  double corner_angle_deg, PruneReport* report,
+                                  const std::vector<int>& smooth_vertices) {
+  PruneReport local;
+  PruneReport& rep = report ? *report : local;
+  rep = PruneReport{};
+  const EdgeSet protect = edge_set(protected_edges);
+  FeatureGraph g = graph;
+  if (separation.size() != V.rows() || !(separation.maxCoeff() > 0)) return g;
+  while (true) {
+    const int c = closest_shadowed_curve(V, g, separation, protect);
+    if (c < 0) return g;
+    std::vector<char> remove(g.curves.size(), 0);
+    remove[c] = 1;
+    g = without_curves(V, F, g, remove, corner_angle_deg, smooth_vertices, rep);
   }
 }
 

@@ -90,3 +90,86 @@ TEST_CASE("removing a branch can leave a new short dangling curve, which goes ne
   CHECK(report.length_removed == Approx(1.8));
   CHECK(out.n_boundary_loops == 1);
 }
+
+namespace {
+
+/// The 20 x 20 grid (edge 0.1) with its boundary and feature lines along the grid rows `rows`
+/// (y index j), each from x index i0 to i1.
+FeatureGraph grid_with_rows(const specquad::test::PlanarGrid& g, const std::vector<int>& rows,
+                            int i0, int i1) {
+  Eigen::MatrixXi boundary;
+  std::vector<int> corners;
+  specquad::test::grid_curves(g, boundary, corners);
+  std::vector<std::array<int, 2>> feature;
+  for (int j : rows)
+    for (int i = i0; i < i1; ++i) feature.push_back({g.index(i, j), g.index(i + 1, j)});
+  Eigen::MatrixXi edges(boundary.rows() + static_cast<int>(feature.size()), 2);
+  edges.topRows(boundary.rows()) = boundary;
+  std::vector<CurveKind> kinds(boundary.rows(), CurveKind::Boundary);
+  for (std::size_t k = 0; k < feature.size(); ++k) {
+    edges.row(boundary.rows() + static_cast<int>(k)) << feature[k][0], feature[k][1];
+    kinds.push_back(CurveKind::Feature);
+  }
+  return build_feature_graph(g.V, g.F, edges, kinds, {}, 40.0);
+}
+
+int feature_edges(const FeatureGraph& h) {
+  int n = 0;
+  for (Eigen::Index k = 0; k < h.curve_edges.rows(); ++k) n += h.edge_kind[k] == CurveKind::Feature;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("a crease one row from the boundary, along its whole length, goes", "[features]") {
+  // The row y = -0.9 from boundary to boundary: every point 0.1 from the boundary edge y = -1.
+  const auto g = specquad::test::planar_grid(20, 0.0);
+  const FeatureGraph graph = grid_with_rows(g, {1}, 0, 20);
+  REQUIRE(feature_edges(graph) == 20);
+  PruneReport report;
+  const FeatureGraph out = prune_close_features(
+      g.V, g.F, graph, Eigen::VectorXd::Constant(g.V.rows(), 0.15), {}, 40.0, &report);
+  CHECK(report.n_curves_removed == 1);
+  CHECK(report.n_edges_removed == 20);
+  CHECK(report.length_removed == Approx(2.0));
+  CHECK(feature_edges(out) == 0);
+  CHECK(out.n_boundary_loops == 1);
+  CHECK(out.corners.size() == 4);  // the crease's feet on the boundary are no longer junctions
+  // Farther than the separation (0.05 < 0.1): kept.
+  const FeatureGraph kept = prune_close_features(
+      g.V, g.F, graph, Eigen::VectorXd::Constant(g.V.rows(), 0.05), {}, 40.0, &report);
+  CHECK(report.n_curves_removed == 0);
+  CHECK(kept.curve_edges == graph.curve_edges);
+}
+
+TEST_CASE("a curve close to others only in part, or protected, stays", "[features]") {
+  const auto g = specquad::test::planar_grid(20, 0.0);
+  // The middle row meets the boundary at its ends but is 1.0 from it in the middle.
+  const FeatureGraph middle = grid_with_rows(g, {10}, 0, 20);
+  PruneReport report;
+  prune_close_features(g.V, g.F, middle, Eigen::VectorXd::Constant(g.V.rows(), 0.3), {}, 40.0,
+                       &report);
+  CHECK(report.n_curves_removed == 0);
+  // A user edge protects the crease beside the boundary.
+  const FeatureGraph close = grid_with_rows(g, {1}, 0, 20);
+  const std::vector<std::array<int, 2>> user = {{g.index(5, 1), g.index(6, 1)}};
+  prune_close_features(g.V, g.F, close, Eigen::VectorXd::Constant(g.V.rows(), 0.15), user, 40.0,
+                       &report);
+  CHECK(report.n_curves_removed == 0);
+}
+
+TEST_CASE("of two creases shadowing each other, one stays", "[features]") {
+  // Rows y = 0 and y = 0.1 from x = -0.8 to 0.8: each within 0.1 of the other.
+  const auto g = specquad::test::planar_grid(20, 0.0);
+  const FeatureGraph graph = grid_with_rows(g, {10, 11}, 2, 18);
+  REQUIRE(feature_edges(graph) == 32);
+  PruneReport report;
+  const FeatureGraph out = prune_close_features(
+      g.V, g.F, graph, Eigen::VectorXd::Constant(g.V.rows(), 0.15), {}, 40.0, &report);
+  CHECK(report.n_curves_removed == 1);
+  CHECK(feature_edges(out) == 16);
+  // The same on a second call: the survivor has nothing left close to it.
+  prune_close_features(g.V, g.F, out, Eigen::VectorXd::Constant(g.V.rows(), 0.15), {}, 40.0,
+                       &report);
+  CHECK(report.n_curves_removed == 0);
+}

@@ -59,6 +59,24 @@ void density_and_lambda(const PrepOptions& o, int n_input_faces, PreparedSurface
   choose_lambda(o, n_input_faces, s);
 }
 
+/// Takes a pruned feature graph if anything went: adds the report to `total`, then recomputes
+/// density and lambda from the new curves.
+void adopt_pruned(features::FeatureGraph pruned, const features::PruneReport& report,
+                  features::PruneReport& total, const PrepOptions& o, int n_input_faces,
+                  PreparedSurface& s) {
+  if (report.n_curves_removed == 0) return;
+  total.n_curves_removed += report.n_curves_removed;
+  total.n_edges_removed += report.n_edges_removed;
+  total.length_removed += report.length_removed;
+  s.features = std::move(pruned);
+  density_and_lambda(o, n_input_faces, s);
+}
+
+/// `quads` local quad edges pi/sqrt(-lambda r) at every vertex.
+Eigen::VectorXd local_quad_edges(double quads, const PreparedSurface& s) {
+  return quads * std::numbers::pi / (-s.lambda * s.r.array()).sqrt();
+}
+
 /// Drops feature curves shorter than --min-feature-quads local quad edges (prune_features.hpp),
 /// then recomputes density and lambda if anything went.
 /// After thin_corners, a second call sees the merged curves (a loop that lost its corners can be
@@ -66,26 +84,30 @@ void density_and_lambda(const PrepOptions& o, int n_input_faces, PreparedSurface
 void prune_short_features(const PrepOptions& o, const std::vector<std::array<int, 2>>& user_edges,
                           int n_input_faces, PreparedSurface& s) {
   if (!(o.min_feature_quads > 0)) return;
-  const Eigen::VectorXd min_length =
-      o.min_feature_quads * std::numbers::pi / (-s.lambda * s.r.array()).sqrt();
   features::PruneReport report;
   features::FeatureGraph pruned =
-      features::prune_short_features(s.V, s.F, s.features, min_length, user_edges, o.corner_angle,
-                                     &report, s.corner_report.removed);
-  if (report.n_curves_removed == 0) return;
-  s.prune_report.n_curves_removed += report.n_curves_removed;
-  s.prune_report.n_edges_removed += report.n_edges_removed;
-  s.prune_report.length_removed += report.length_removed;
-  s.features = std::move(pruned);
-  density_and_lambda(o, n_input_faces, s);
+      features::prune_short_features(s.V, s.F, s.features, local_quad_edges(o.min_feature_quads, s),
+                                     user_edges, o.corner_angle, &report, s.corner_report.removed);
+  adopt_pruned(std::move(pruned), report, s.prune_report, o, n_input_faces, s);
+}
+
+/// Drops feature curves closer than --min-feature-separation local quad edges to other curves
+/// along their whole length (prune_features.hpp), then recomputes density and lambda if any went.
+void prune_close_features(const PrepOptions& o, const std::vector<std::array<int, 2>>& user_edges,
+                          int n_input_faces, PreparedSurface& s) {
+  if (!(o.min_feature_separation > 0)) return;
+  features::PruneReport report;
+  features::FeatureGraph pruned = features::prune_close_features(
+      s.V, s.F, s.features, local_quad_edges(o.min_feature_separation, s), user_edges,
+      o.corner_angle, &report, s.corner_report.removed);
+  adopt_pruned(std::move(pruned), report, s.close_report, o, n_input_faces, s);
 }
 
 /// Drops angle corners the element size cannot resolve (thin_corners.hpp); the window is
 /// --corner-window local quad edges.
 void thin_corners(const PrepOptions& o, PreparedSurface& s) {
   if (!(o.corner_window > 0)) return;
-  const Eigen::VectorXd window =
-      o.corner_window * std::numbers::pi / (-s.lambda * s.r.array()).sqrt();
+  const Eigen::VectorXd window = local_quad_edges(o.corner_window, s);
   s.features =
       features::thin_corners(s.V, s.F, s.features, window, o.corner_angle, &s.corner_report);
 }
@@ -145,6 +167,9 @@ void validate(const PrepOptions& o) {
   if (!(o.min_feature_quads >= 0.0 && o.min_feature_quads <= 100.0))
     throw InvalidInput("--min-feature-quads " + number(o.min_feature_quads) +
                        ": must be in [0, 100] quad edges (0 keeps every curve)");
+  if (!(o.min_feature_separation >= 0.0 && o.min_feature_separation <= 10.0))
+    throw InvalidInput("--min-feature-separation " + number(o.min_feature_separation) +
+                       ": must be in [0, 10] quad edges (0 keeps every curve)");
   if (!(o.corner_window >= 0.0 && o.corner_window <= 10.0))
     throw InvalidInput("--corner-window " + number(o.corner_window) +
                        ": must be in [0, 10] quad edges (0 keeps every angle corner)");
@@ -188,6 +213,7 @@ PreparedSurface prepare_surface(const mesh::PolygonSoup& soup, const std::string
   start(timer, "density");
   density_and_lambda(o, static_cast<int>(clean.F.rows()), s);
   start(timer, "short features");
+  prune_close_features(o, fo.user_edges, static_cast<int>(clean.F.rows()), s);
   prune_short_features(o, fo.user_edges, static_cast<int>(clean.F.rows()), s);
   start(timer, "corners");
   thin_corners(o, s);

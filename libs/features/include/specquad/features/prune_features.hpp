@@ -36,4 +36,18 @@ FeatureGraph prune_short_features(const Eigen::MatrixXd& V, const Eigen::MatrixX
                                   double corner_angle_deg, PruneReport* report = nullptr,
                                   const std::vector<int>& smooth_vertices = {});
 
+/// Removes, one at a time (closest first) until none is left, every feature curve (kind Feature,
+/// no protected edge) that runs closer than `separation` to other curves along its whole length:
+/// every interior vertex and edge midpoint lies within `separation` (per vertex, #V, V's units) of
+/// an edge of another curve. Such a curve doubles another at a distance the element size cannot
+/// resolve (a crease one triangle from a boundary, a short bridge hugging the two curves it joins):
+/// the strip between them would be one row of sliver quads (docs/DESIGN.md, "Close features").
+/// One per round, so that of two feature curves shadowing each other one stays. Rebuilds and
+/// reports as prune_short_features.
+FeatureGraph prune_close_features(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                                  const FeatureGraph& graph, const Eigen::VectorXd& separation,
+                                  const std::vector<std::array<int, 2>>& protected_edges,
+                                  double corner_angle_deg, PruneReport* report = nullptr,
+                                  const std::vector<int>& smooth_vertices = {});
+
 }  // namespace specquad::features

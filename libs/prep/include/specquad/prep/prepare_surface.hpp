@@ -31,6 +31,7 @@ struct PrepOptions {
   double min_fragment_length = 0.05;  ///< --min-fragment-length, normalised units
   double min_feature_quads = 1.0;     ///< --min-feature-quads, local quad edges; 0 keeps all
   double corner_window = 0.5;  ///< --corner-window, local quad edges; 0 keeps every angle corner
+  double min_feature_separation = 0.05;   ///< --min-feature-separation, local quad edges; 0 off
   std::string density = "uniform";        ///< --density spec (features::parse_density_spec)
   std::optional<double> lambda;           ///< --lambda, negative
   std::optional<double> target_quads;     ///< --target-quads, positive
@@ -58,6 +59,7 @@ struct PreparedSurface {
   features::FeatureGraph features;       ///< on the refined mesh
   features::FeatureReport feature_report;
   features::PruneReport prune_report;  ///< feature curves shorter than --min-feature-quads
+  features::PruneReport close_report;  ///< feature curves within --min-feature-separation
   features::CornerThinningReport corner_report;  ///< angle corners below the element size
   double lambda = 0.0;                           ///< the wave number used by later stages
   std::string lambda_source;                     ///< "lambda", "target-quads" or "default"
