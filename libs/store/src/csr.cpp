@@ -74,9 +74,9 @@ SparseMatrix csr_from_arrays(const NpyArray& indptr, const NpyArray& indices, co
     throw InvalidInput(label + ": indptr[" + std::to_string(rows) +
                        "] = " + std::to_string(int_at(indptr, rows)) + " but there are " +
                        std::to_string(nnz) + " entries");
-  std::vector<Eigen::Triplet<double, std::int64_t>> triplets;
-  triplets.reserve(static_cast<std::size_t>(nnz));
-  const double* values = data.as<double>();
+  // Validate, and see whether every row's columns strictly increase (what csr_arrays writes):
+  // then the arrays are Eigen's compressed row-major storage as they are.
+  bool canonical = true;
   for (std::int64_t r = 0; r < rows; ++r) {
     const std::int64_t begin = int_at(indptr, r), end = int_at(indptr, r + 1);
     if (end < begin || end > nnz)
@@ -88,10 +88,25 @@ SparseMatrix csr_from_arrays(const NpyArray& indptr, const NpyArray& indices, co
         throw InvalidInput(label + ": column index " + std::to_string(c) + " at entry " +
                            std::to_string(k) + " (row " + std::to_string(r) +
                            ") is out of range [0, " + std::to_string(cols) + ")");
-      triplets.emplace_back(r, c, values[k]);
+      canonical = canonical && (k == begin || c > int_at(indices, k - 1));
     }
   }
+  const double* values = data.as<double>();
   SparseMatrix m(rows, cols);
+  if (canonical) {
+    m.resizeNonZeros(nnz);
+    for (std::int64_t r = 0; r <= rows; ++r) m.outerIndexPtr()[r] = int_at(indptr, r);
+    for (std::int64_t k = 0; k < nnz; ++k) {
+      m.innerIndexPtr()[k] = int_at(indices, k);
+      m.valuePtr()[k] = values[k];
+    }
+    return m;
+  }
+  std::vector<Eigen::Triplet<double, std::int64_t>> triplets;  // unsorted or repeated columns
+  triplets.reserve(static_cast<std::size_t>(nnz));
+  for (std::int64_t r = 0; r < rows; ++r)
+    for (std::int64_t k = int_at(indptr, r); k < int_at(indptr, r + 1); ++k)
+      triplets.emplace_back(r, int_at(indices, k), values[k]);
   m.setFromTriplets(triplets.begin(), triplets.end());  // duplicates are summed, as in SciPy
   m.makeCompressed();
   return m;

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <span>
 
 namespace specquad::store {
 namespace {
@@ -260,7 +261,7 @@ std::vector<std::uint8_t> serialise_npy(const NpyArray& a) {
   return out;
 }
 
-NpyArray parse_npy(const std::vector<std::uint8_t>& bytes, const std::string& label) {
+NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& label) {
   if (bytes.size() < kMagicSize + 4)
     fail(label, "not a .npy file (only " + std::to_string(bytes.size()) + " bytes)");
   if (std::memcmp(bytes.data(), kMagic, kMagicSize) != 0)
@@ -301,6 +302,10 @@ NpyArray parse_npy(const std::vector<std::uint8_t>& bytes, const std::string& la
                     shape_literal(a.shape));
   a.data.assign(bytes.begin() + static_cast<std::ptrdiff_t>(prefix + header_len), bytes.end());
   return a;
+}
+
+NpyArray parse_npy(const std::vector<std::uint8_t>& bytes, const std::string& label) {
+  return parse_npy(std::span<const std::uint8_t>(bytes), label);
 }
 
 void write_npy(const std::filesystem::path& file, const NpyArray& a) {

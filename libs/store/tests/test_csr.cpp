@@ -68,6 +68,19 @@ TEST_CASE("csr_from_arrays accepts SciPy's int32 indptr", "[csr]") {
   CHECK(m.coeff(1, 0) == 6);
 }
 
+TEST_CASE("csr_from_arrays sorts unsorted columns and sums repeated ones, as SciPy", "[csr]") {
+  // Row 0: columns 2, 0, 2 (unsorted, 2 repeated); row 1: column 1.
+  const auto indptr = vector_to_npy(std::vector<std::int64_t>{0, 3, 4});
+  const auto indices = vector_to_npy(std::vector<std::int32_t>{2, 0, 2, 1});
+  const auto data = vector_to_npy(std::vector<double>{1, 2, 3, 4});
+  const SparseMatrix m = csr_from_arrays(indptr, indices, data, 2, 3, "u");
+  CHECK(m.nonZeros() == 3);
+  CHECK(m.coeff(0, 0) == 2);
+  CHECK(m.coeff(0, 2) == 4);
+  CHECK(m.coeff(1, 1) == 4);
+  CHECK(m.isCompressed());
+}
+
 TEST_CASE("csr_from_arrays rejects inconsistent triples naming the matrix", "[csr]") {
   const auto data2 = vector_to_npy(std::vector<double>{1, 2});
   const auto idx2 = vector_to_npy(std::vector<std::int32_t>{0, 1});

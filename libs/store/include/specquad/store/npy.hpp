@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <string>
+#include <span>
 #include <type_traits>
 #include <vector>
 
@@ -78,6 +79,8 @@ void write_npy(const std::filesystem::path& file, const NpyArray& a);
 NpyArray read_npy(const std::filesystem::path& file);
 /// Parses .npy bytes held in memory; `label` names the source in error messages.
 NpyArray parse_npy(const std::vector<std::uint8_t>& bytes, const std::string& label);
+/// The same, from a view of the bytes (no copy of the file).
+NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& label);
 /// Serialises `a` to .npy bytes.
 std::vector<std::uint8_t> serialise_npy(const NpyArray& a);
 
