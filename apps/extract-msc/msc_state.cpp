@@ -99,6 +99,7 @@ void fill_metrics(const MscMetrics& m, const MorseSmaleComplex& msc, store::Json
   j["n_curves_without_saddle"] = msc.n_curves_without_saddle;
   j["n_flat_curve_minima"] = msc.n_flat_curve_minima;
   j["n_two_arc_extrema"] = msc.n_two_arc_extrema;
+  j["n_double_arcs"] = msc.n_double_arcs;
   j["warnings"] = msc.warnings;
 }
 

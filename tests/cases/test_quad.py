@@ -34,7 +34,11 @@ def quad_chain(model, *prep_args, tag="", subdivide_args=(), vibration=False):
     run("param-relax", "--in", s["msc"], "--out", s["param"])
     run("subdivide", "--in", s["param"], "--out", s["quad"], *subdivide_args)
     run("mesh-report", "--in", s["quad"], "--out", out / "report.json", "--quiet")
-    return out, json.loads((out / "report.json").read_text())["metrics"]
+    r = json.loads((out / "report.json").read_text())["metrics"]
+    # Every layout is a manifold quad mesh (extract-msc's double-arc repair; an edge with four
+    # quads breaks Catmull-Clark and the FEA exports).
+    expect_equal(r["n_nonmanifold_edges"], 0, f"{model}: non-manifold edges")
+    return out, r
 
 
 def square_boundary_distance(out):
@@ -161,7 +165,17 @@ def case_rockerarm_runs_through_with_defaults():
     expect(r["pure_quad"], "rockerarm: pure quad")
     expect(r["hausdorff_fraction_of_diagonal"] < 0.05,
            f"rockerarm Hausdorff {r['hausdorff_fraction_of_diagonal']}")
+    print(f"rockerarm: {msc['n_double_arcs']} double arcs repaired")
+    cc = out / "cc1"
+    run("subdivide", "--in", out / "param", "--out", cc / "quad", "--levels", "1")
+    run("mesh-report", "--in", cc / "quad", "--out", cc / "report.json", "--quiet")
+    expect_equal(metrics_report(cc)["n_nonmanifold_edges"], 0, "rockerarm CC1: non-manifold edges")
     check_doublets(out, r, "rockerarm")
+
+
+def metrics_report(out):
+    """mesh-report's metrics in out/report.json."""
+    return json.loads((out / "report.json").read_text())["metrics"]
 
 
 def interior_valence_2(report_metrics):

@@ -256,6 +256,44 @@ int repair_two_arc_extrema(const MeshComplex& c, const Eigen::VectorXd& f, Discr
   return repaired;
 }
 
+/// The repair rule for a double arc: a saddle whose two descending arcs end at the same minimum
+/// (or whose two ascending arcs end at the same maximum) along different paths joins those two
+/// nodes twice. The layout is a quad mesh over the nodes, so the two arcs would become one edge
+/// with four quads on it (not a manifold; Catmull-Clark and the exports refuse it). The saddle is
+/// cancelled with one of its two extrema of the other kind, the nearer in f first (never across
+/// strata, never a corner); the loop of the double arc goes with it. Returns the number cancelled.
+int repair_double_arcs(const MeshComplex& c, const Eigen::VectorXd& f, DiscreteGradient& g,
+                       MorseSmaleComplex& msc) {
+  std::vector<std::vector<const Arc*>> arcs_of(msc.nodes.size());
+  for (const Arc& a : msc.arcs) arcs_of[a.saddle].push_back(&a);
+  std::vector<char> touched(msc.nodes.size(), 0);
+  int repaired = 0;
+  for (std::size_t s = 0; s < msc.nodes.size(); ++s) {
+    if (msc.nodes[s].type != NodeType::Saddle || touched[s]) continue;
+    std::vector<const Arc*> down, up;
+    for (const Arc* a : arcs_of[s]) (a->descending ? down : up).push_back(a);
+    const bool double_down = down.size() == 2 && down[0]->extremum == down[1]->extremum;
+    const bool double_up = up.size() == 2 && up[0]->extremum == up[1]->extremum;
+    if (double_down == double_up) continue;  // neither, or both (nothing left to cancel with)
+    std::vector<const Arc*> other = double_down ? up : down;
+    const double fs = node_value(c, f, msc.nodes[s]);
+    const auto gap = [&](const Arc* a) {
+      return std::abs(node_value(c, f, msc.nodes[a->extremum]) - fs);
+    };
+    std::sort(other.begin(), other.end(),
+              [&](const Arc* a, const Arc* b) { return gap(a) < gap(b); });
+    for (const Arc* a : other) {
+      if (touched[a->extremum]) continue;
+      if (cancel_pair(c, g, msc.nodes[s].cell, a->cells.front(), a->descending)) {
+        touched[s] = touched[a->extremum] = 1;
+        ++repaired;
+        break;
+      }
+    }
+  }
+  return repaired;
+}
+
 }  // namespace
 
 std::string cell_kind_name(CellKind k) {
@@ -290,16 +328,27 @@ MorseSmaleComplex morse_smale_complex(const MeshComplex& c, const Eigen::VectorX
   msc.n_pairs_cancelled = simplify_by_persistence(c, f, msc.persistence_threshold, g,
                                                   o.local_persistence ? amplitude : nullptr);
   build_complex(c, g, msc);
-  for (int round = 0; o.repair && round < 8; ++round) {
+  // Each round applies one kind of rule (the first that finds something), then rebuilds; the
+  // kinds take turns, so a model with many repairs needs a few rounds per kind.
+  constexpr int kMaxRepairRounds = 16;
+  bool settled = !o.repair;
+  for (int round = 0; !settled && round < kMaxRepairRounds; ++round) {
     const int repaired = repair_enclosed_extrema(c, g, msc);
     const int flat = repaired == 0 && V ? repair_flat_curve_minima(c, *V, f, g, msc) : 0;
     const int two_arc = repaired + flat == 0 ? repair_two_arc_extrema(c, f, g, msc) : 0;
-    if (repaired + flat + two_arc == 0) break;
-    msc.n_cells_repaired += repaired + flat + two_arc;
+    const int doubled = repaired + flat + two_arc == 0 ? repair_double_arcs(c, f, g, msc) : 0;
+    settled = repaired + flat + two_arc + doubled == 0;
+    if (settled) break;
+    msc.n_cells_repaired += repaired + flat + two_arc + doubled;
     msc.n_two_arc_extrema += two_arc;
+    msc.n_double_arcs += doubled;
     msc.n_flat_curve_minima += flat;
     build_complex(c, g, msc);
   }
+  if (!settled)
+    msc.warnings.push_back("the layout repairs had not settled after " +
+                           std::to_string(kMaxRepairRounds) +
+                           " rounds; the cells may still hold doublets or double arcs");
   warn_about_corners(c, msc);
   return msc;
 }

@@ -2,8 +2,8 @@
 
 #include <deque>
 #include <fstream>
-#include <span>
 #include <set>
+#include <span>
 
 #include "specquad/core/errors.hpp"
 #include "specquad/store/sha256.hpp"
@@ -125,9 +125,9 @@ NpyArray StateReader::read_array(const std::string& name) const {
   const std::string label = (dir_ / entry.at("file").get<std::string>()).string();
   if (entry.value("format", "") != "npy") throw InvalidInput(label + ": not an .npy output");
   const std::string bytes = checked_bytes(entry);
-  NpyArray a = parse_npy(
-      std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()),
-      label);
+  NpyArray a = parse_npy(std::span<const std::uint8_t>(
+                             reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()),
+                         label);
   if (entry.contains("dtype") && entry["dtype"] != dtype_name(a.dtype))
     throw InvalidInput(label + ": dtype " + dtype_name(a.dtype) + " differs from the manifest's " +
                        entry["dtype"].dump());

@@ -86,6 +86,9 @@ struct MorseSmaleComplex {
   int n_flat_curve_minima = 0;
   /// of which: extrema with two arcs (a doublet of cells), cancelled with the nearer saddle
   int n_two_arc_extrema = 0;
+  /// of which: saddles whose two descending (ascending) arcs end at one extremum, cancelled with
+  /// an extremum of the other kind
+  int n_double_arcs = 0;
   double persistence_threshold = 0.0;  ///< absolute, in units of f
   std::vector<std::string> warnings;   ///< curve stretches where f does not behave, etc.
 };

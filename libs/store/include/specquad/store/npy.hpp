@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <string>
 #include <span>
+#include <string>
 #include <type_traits>
 #include <vector>
 
