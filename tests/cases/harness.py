@@ -62,6 +62,18 @@ def load_npy(path: pathlib.Path):
     return descr, tuple(shape), values
 
 
+def save_npy(path: pathlib.Path, values, shape, descr: str):
+    """Minimal .npy writer (no numpy needed): flat C-order `values` of `shape`, dtype `descr`
+    ('<f8', '<i4' or '|u1'). Returns the numpy dtype name the manifest records."""
+    fmt = {"<f8": "d", "<i4": "i", "|u1": "B"}[descr]
+    shape_text = "(" + ", ".join(str(s) for s in shape) + ("," if len(shape) == 1 else "") + ")"
+    header = f"{{'descr': '{descr}', 'fortran_order': False, 'shape': {shape_text}, }}"
+    header += " " * ((64 - (10 + len(header) + 1) % 64) % 64) + "\n"
+    body = struct.pack("<" + fmt * len(values), *values)
+    path.write_bytes(b"\x93NUMPY\x01\x00" + struct.pack("<H", len(header)) + header.encode("latin1") + body)
+    return {"<f8": "float64", "<i4": "int32", "|u1": "uint8"}[descr]
+
+
 def expect(cond: bool, message: str):
     if not cond:
         raise AssertionError(message)

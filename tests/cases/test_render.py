@@ -121,7 +121,6 @@ def case_quad_obj_picture():
 def write_quad_state(dir):
     """A synthetic subdivide state: a 3 x 3 grid of quads bent into a roof (two slopes and a flat
     top), two of its boundary sides marked as curve edges."""
-    import numpy as np
     V, Q = [], []
     for j in range(4):
         for i in range(4):
@@ -130,18 +129,20 @@ def write_quad_state(dir):
         for i in range(3):
             a = 4 * j + i
             Q.append((a, a + 1, a + 5, a + 4))
-    arrays = {
-        "V": np.array(V, float), "Q": np.array(Q, np.int32),
-        "curve_edges": np.array([(a, a + 1) for a in (0, 1, 2, 12, 13, 14)], np.int32),
-        "curve_edge_curve": np.zeros(6, np.int32), "curve_kind": np.zeros(1, np.uint8),
-        "corners": np.array([0, 3, 12, 15], np.int32), "vertex_curve": np.full(16, -1, np.int32),
+    edges = [(a, a + 1) for a in (0, 1, 2, 12, 13, 14)]
+    arrays = {  # name: (flat values, shape, npy descr)
+        "V": ([x for p in V for x in p], (16, 3), "<f8"),
+        "Q": ([x for q in Q for x in q], (9, 4), "<i4"),
+        "curve_edges": ([x for e in edges for x in e], (6, 2), "<i4"),
+        "curve_edge_curve": ([0] * 6, (6,), "<i4"), "curve_kind": ([0], (1,), "|u1"),
+        "corners": ([0, 3, 12, 15], (4,), "<i4"), "vertex_curve": ([-1] * 16, (16,), "<i4"),
     }
     dir.mkdir(parents=True)
     outputs = []
-    for name, a in arrays.items():
-        np.save(dir / f"{name}.npy", a)
-        outputs.append({"name": name, "file": f"{name}.npy", "format": "npy", "dtype": str(a.dtype),
-                        "shape": list(a.shape),
+    for name, (values, shape, descr) in arrays.items():
+        dtype = harness.save_npy(dir / f"{name}.npy", values, shape, descr)
+        outputs.append({"name": name, "file": f"{name}.npy", "format": "npy", "dtype": dtype,
+                        "shape": list(shape),
                         "sha256": hashlib.sha256((dir / f"{name}.npy").read_bytes()).hexdigest()})
     manifest = {"schema_version": "1.0", "stage": "subdivide", "tool_version": "test",
                 "command": "", "parameters": {}, "inputs": [], "outputs": outputs,
