@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 #include "specquad/core/errors.hpp"
@@ -34,6 +35,33 @@ double lumped_share(const Eigen::Vector3d x[3], const double cot[3], double area
   return ((x[b] - x[k]).squaredNorm() * cot[a] + (x[a] - x[k]).squaredNorm() * cot[b]) / 8.0;
 }
 
+/// W's pattern: row v holds v and its neighbours along face edges, sorted. Returns the row
+/// offsets (#V + 1) and the column indices.
+std::pair<std::vector<std::int64_t>, std::vector<std::int64_t>> one_ring_pattern(
+    const Eigen::MatrixXi& F, Eigen::Index n) {
+  std::vector<std::int64_t> offsets(static_cast<std::size_t>(n) + 1, 0);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k) offsets[F(f, k) + 1] += 3;  // itself and two neighbours
+  for (Eigen::Index v = 0; v < n; ++v) offsets[v + 1] += offsets[v];
+  std::vector<std::int64_t> columns(static_cast<std::size_t>(offsets[n]));
+  std::vector<std::int64_t> fill(offsets.begin(), offsets.end() - 1);
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3; ++j) columns[fill[F(f, k)]++] = F(f, (k + j) % 3);
+  // Sort and deduplicate each row in place, compacting the rows to the front.
+  std::int64_t out = 0;
+  std::vector<std::int64_t> compact(offsets.size(), 0);
+  for (Eigen::Index v = 0; v < n; ++v) {
+    const auto first = columns.begin() + offsets[v], last = columns.begin() + offsets[v + 1];
+    std::sort(first, last);
+    const auto end = std::unique(first, last);
+    for (auto it = first; it != end; ++it) columns[out++] = *it;
+    compact[v + 1] = out;
+  }
+  columns.resize(static_cast<std::size_t>(out));
+  return {compact, columns};
+}
+
 }  // namespace
 
 CotanLaplacian cotangent_laplacian(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
@@ -41,8 +69,18 @@ CotanLaplacian cotangent_laplacian(const Eigen::MatrixXd& V, const Eigen::Matrix
   CotanLaplacian out;
   const Eigen::Index n = V.rows();
   out.vertex_area = Eigen::VectorXd::Zero(n);
-  std::vector<Eigen::Triplet<double, std::int64_t>> t;
-  t.reserve(static_cast<std::size_t>(F.rows()) * 12);
+  const auto [offsets, columns] = one_ring_pattern(F, n);
+  out.W.resize(n, n);
+  out.W.resizeNonZeros(static_cast<Eigen::Index>(columns.size()));
+  std::copy(offsets.begin(), offsets.end(), out.W.outerIndexPtr());
+  std::copy(columns.begin(), columns.end(), out.W.innerIndexPtr());
+  // -0.0 so that the first contribution is stored exactly as given (as Eigen's setFromTriplets
+  // does); every entry then sums its contributions in face order, as before.
+  std::fill(out.W.valuePtr(), out.W.valuePtr() + columns.size(), -0.0);
+  auto at = [&](int i, int j) -> double& {
+    const auto first = columns.begin() + offsets[i], last = columns.begin() + offsets[i + 1];
+    return out.W.valuePtr()[std::lower_bound(first, last, j) - columns.begin()];
+  };
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
     const int idx[3] = {F(f, 0), F(f, 1), F(f, 2)};
     const Eigen::Vector3d x[3] = {V.row(idx[0]), V.row(idx[1]), V.row(idx[2])};
@@ -55,15 +93,12 @@ CotanLaplacian cotangent_laplacian(const Eigen::MatrixXd& V, const Eigen::Matrix
       // The angle at corner k is opposite the edge (k+1, k+2).
       const int a = (k + 1) % 3, b = (k + 2) % 3;
       const double w = 0.5 * cot[k];
-      t.emplace_back(idx[a], idx[b], w);
-      t.emplace_back(idx[b], idx[a], w);
-      t.emplace_back(idx[a], idx[a], -w);
-      t.emplace_back(idx[b], idx[b], -w);
+      at(idx[a], idx[b]) += w;
+      at(idx[b], idx[a]) += w;
+      at(idx[a], idx[a]) += -w;
+      at(idx[b], idx[b]) += -w;
     }
   }
-  out.W.resize(n, n);
-  out.W.setFromTriplets(t.begin(), t.end());
-  out.W.makeCompressed();
   return out;
 }
 
