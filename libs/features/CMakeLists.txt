@@ -10,5 +10,5 @@ add_library(specquad_features
   src/thin_corners.cpp)
 target_include_directories(specquad_features PUBLIC include)
 target_link_libraries(specquad_features PUBLIC specquad_mesh specquad_core Eigen3::Eigen
-  PRIVATE specquad_store)
+  PRIVATE specquad_store specquad_spatial)
 specquad_add_lib_tests(features)

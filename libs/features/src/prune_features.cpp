@@ -2,7 +2,10 @@
 
 #include "specquad/features/prune_features.hpp"
 
+#include "specquad/spatial/closest_point.hpp"
+
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numeric>
@@ -57,15 +60,6 @@ double mean_over(const Eigen::VectorXd& at, const std::vector<int>& chain) {
   return n ? sum / static_cast<double>(n) : 0.0;
 }
 
-/// Distance from p to the segment [a, b].
-double segment_distance(const Eigen::RowVector3d& p, const Eigen::RowVector3d& a,
-                        const Eigen::RowVector3d& b) {
-  const Eigen::RowVector3d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-
 /// The points of a chain at which its distance to other curves is measured: its interior vertices
 /// and its edges' midpoints (ends excluded: they lie on the curves it meets), with the vertex whose
 /// `separation` applies.
@@ -91,7 +85,9 @@ double closeness_ratio(const Eigen::MatrixXd& V, const FeatureGraph& g, int c,
       if (o == c) continue;
       const auto& chain = g.curves[o];
       for (std::size_t k = 1; k < chain.size(); ++k)
-        nearest = std::min(nearest, segment_distance(p, V.row(chain[k - 1]), V.row(chain[k])));
+        nearest = std::min(nearest, std::sqrt(spatial::squared_distance_to_segment(
+                                        p.transpose(), V.row(chain[k - 1]).transpose(),
+                                        V.row(chain[k]).transpose())));
     }
     worst = std::max(worst, nearest / separation(v));
     if (worst >= 1.0) return worst;
@@ -186,6 +182,22 @@ EdgeSet edge_set(const std::vector<std::array<int, 2>>& edges) {
   return out;
 }
 
+/// Removes what `pick` marks (a mask over the current graph's curves, all zero when done) and
+/// rebuilds, until nothing is marked; `rep` (reset first) adds up what went.
+template <class Pick>
+FeatureGraph prune_until_done(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                              const FeatureGraph& graph, double corner_angle_deg,
+                              const std::vector<int>& smooth_vertices, PruneReport& rep,
+                              Pick pick) {
+  rep = PruneReport{};
+  FeatureGraph g = graph;
+  while (true) {
+    const std::vector<char> remove = pick(g);
+    if (std::find(remove.begin(), remove.end(), 1) == remove.end()) return g;
+    g = without_curves(V, F, g, remove, corner_angle_deg, smooth_vertices, rep);
+  }
+}
+
 }  // namespace
 
 FeatureGraph prune_short_features(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
@@ -194,16 +206,13 @@ FeatureGraph prune_short_features(const Eigen::MatrixXd& V, const Eigen::MatrixX
                                   double corner_angle_deg, PruneReport* report,
                                   const std::vector<int>& smooth_vertices) {
   PruneReport local;
-  PruneReport& rep = report ? *report : local;
-  rep = PruneReport{};
   const EdgeSet protect = edge_set(protected_edges);
-  FeatureGraph g = graph;
-  if (min_length.size() != V.rows() || !(min_length.maxCoeff() > 0)) return g;
-  while (true) {
-    const std::vector<char> remove = curves_to_remove(V, g, min_length, protect);
-    if (std::find(remove.begin(), remove.end(), 1) == remove.end()) return g;
-    g = without_curves(V, F, g, remove, corner_angle_deg, smooth_vertices, rep);
-  }
+  const bool active = min_length.size() == V.rows() && min_length.maxCoeff() > 0;
+  return prune_until_done(V, F, graph, corner_angle_deg, smooth_vertices, report ? *report : local,
+                          [&](const FeatureGraph& g) {
+                            return active ? curves_to_remove(V, g, min_length, protect)
+                                          : std::vector<char>(g.curves.size(), 0);
+                          });
 }
 
 FeatureGraph prune_close_features(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
@@ -212,18 +221,16 @@ FeatureGraph prune_close_features(const Eigen::MatrixXd& V, const Eigen::MatrixX
                                   double corner_angle_deg, PruneReport* report,
                                   const std::vector<int>& smooth_vertices) {
   PruneReport local;
-  PruneReport& rep = report ? *report : local;
-  rep = PruneReport{};
   const EdgeSet protect = edge_set(protected_edges);
-  FeatureGraph g = graph;
-  if (separation.size() != V.rows() || !(separation.maxCoeff() > 0)) return g;
-  while (true) {
-    const int c = closest_shadowed_curve(V, g, separation, protect);
-    if (c < 0) return g;
-    std::vector<char> remove(g.curves.size(), 0);
-    remove[c] = 1;
-    g = without_curves(V, F, g, remove, corner_angle_deg, smooth_vertices, rep);
-  }
+  const bool active = separation.size() == V.rows() && separation.maxCoeff() > 0;
+  return prune_until_done(V, F, graph, corner_angle_deg, smooth_vertices, report ? *report : local,
+                          [&](const FeatureGraph& g) {
+                            std::vector<char> remove(g.curves.size(), 0);
+                            const int c =
+                                active ? closest_shadowed_curve(V, g, separation, protect) : -1;
+                            if (c >= 0) remove[c] = 1;
+                            return remove;
+                          });
 }
 
 }  // namespace specquad::features
