@@ -106,6 +106,7 @@ std::string summary_table(const QualityReport& r) {
   s += line("vertices", r.n_vertices);
   s += line("quads", r.n_quads);
   s += line("non-quad faces", r.n_non_quads);
+  s += line("non-manifold edges", r.valence.n_nonmanifold_edges);
   s += line("singularities (interior)", r.valence.n_interior_singularities);
   s += line("singularities (boundary)", r.valence.n_boundary_singularities);
   s += line("scaled Jacobian min", r.shape.min_scaled_jacobian);

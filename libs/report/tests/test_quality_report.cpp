@@ -25,6 +25,7 @@ TEST_CASE("the report of a regular grid against its own triangulation") {
   for (const auto& [key, value] : j.items())
     CHECK(key.find_first_of("ABCDEFGHIJKLMNOPQRSTUVWXYZ -") == std::string::npos);
   CHECK(summary_table(r).find("scaled Jacobian min") != std::string::npos);
+  CHECK(summary_table(r).find("non-manifold edges") != std::string::npos);
 }
 
 TEST_CASE("non-quad faces are counted and take part in the distance") {
