@@ -222,6 +222,20 @@ double node_value(const MeshComplex& c, const Eigen::VectorXd& f, const Node& n)
   return detail::face_value(c, f, n.cell);
 }
 
+/// Tries each arc's saddle-extremum pair in the order given and cancels the first it can (neither
+/// node touched yet in this round); marks both nodes touched. Returns whether one was cancelled.
+bool cancel_first(const MeshComplex& c, DiscreteGradient& g, const MorseSmaleComplex& msc,
+                  const std::vector<const Arc*>& arcs, std::vector<char>& touched) {
+  for (const Arc* a : arcs) {
+    if (touched[a->saddle] || touched[a->extremum]) continue;
+    if (cancel_pair(c, g, msc.nodes[a->saddle].cell, a->cells.front(), a->descending)) {
+      touched[a->saddle] = touched[a->extremum] = 1;
+      return true;
+    }
+  }
+  return false;
+}
+
 /// The repair rule for an extremum with two arcs: its two cells share both of its sides' far
 /// ends, so the quad mesh gets a doublet (two quads sharing two edges, one with a corner of 180
 /// degrees or more). The extremum is cancelled with the one of its two saddles nearer in f
@@ -245,13 +259,7 @@ int repair_two_arc_extrema(const MeshComplex& c, const Eigen::VectorXd& f, Discr
       return std::abs(node_value(c, f, msc.nodes[a->saddle]) - fn);
     };
     if (gap(a1) < gap(a0)) std::swap(a0, a1);
-    for (const Arc* a : {a0, a1}) {
-      if (cancel_pair(c, g, msc.nodes[a->saddle].cell, a->cells.front(), a->descending)) {
-        touched[n] = touched[a->saddle] = 1;
-        ++repaired;
-        break;
-      }
-    }
+    repaired += cancel_first(c, g, msc, {a0, a1}, touched);
   }
   return repaired;
 }
@@ -282,14 +290,7 @@ int repair_double_arcs(const MeshComplex& c, const Eigen::VectorXd& f, DiscreteG
     };
     std::sort(other.begin(), other.end(),
               [&](const Arc* a, const Arc* b) { return gap(a) < gap(b); });
-    for (const Arc* a : other) {
-      if (touched[a->extremum]) continue;
-      if (cancel_pair(c, g, msc.nodes[s].cell, a->cells.front(), a->descending)) {
-        touched[s] = touched[a->extremum] = 1;
-        ++repaired;
-        break;
-      }
-    }
+    repaired += cancel_first(c, g, msc, other, touched);
   }
   return repaired;
 }
