@@ -1,10 +1,13 @@
 #include "specquad/core/stage_main.hpp"
 
 #include <dlfcn.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <fstream>
+#include <string>
 #include <vector>
 
 #include "specquad/core/errors.hpp"
@@ -35,6 +38,15 @@ void configure_blas_threads() {
     set(1);
 }
 
+/// True if the kernel backs memory with transparent huge pages only where a program asks for
+/// them (the "[madvise]" setting, Debian's default), i.e. if asking would change anything.
+bool huge_pages_on_request() {
+  std::ifstream in("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string mode;
+  std::getline(in, mode);
+  return mode.find("[madvise]") != std::string::npos;
+}
+
 /// CLI11 checks required options before it complains about unknown ones, so "solve-qe --bogus"
 /// would say "--in is required": an argument nothing took is named first.
 std::string parse_error_message(CLI::App& app, const CLI::ParseError& e) {
@@ -44,6 +56,17 @@ std::string parse_error_message(CLI::App& app, const CLI::ParseError& e) {
 }
 
 }  // namespace
+
+// Every stage first-touches tens to hundreds of MiB (CHOLMOD's factor, the stencil matrices); with
+// 4 KiB pages that is one page fault per 4 KiB, and in a virtual machine the faults took a third of the time
+// (fandisk's pipeline 9.2 s -> 6.2 s of stage time with huge pages; docs/DESIGN.md "Huge pages").
+// The tunable can only be read by glibc at start-up, hence the exec. If the exec fails the
+// program simply goes on with 4 KiB pages; the variable stays set, so nothing loops.
+void restart_with_huge_pages(char** argv) {
+  if (std::getenv("GLIBC_TUNABLES") || !huge_pages_on_request()) return;
+  if (setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 0) != 0) return;
+  execv("/proc/self/exe", argv);
+}
 
 void add_common_options(CLI::App& app) {
   app.add_flag("-q,--quiet", g_quiet, "Print only warnings and errors");
@@ -83,6 +106,7 @@ int run_reporting_errors(const std::string& program, const std::function<void()>
 }
 
 int stage_main(CLI::App& app, int argc, char** argv, const std::function<void()>& body) {
+  restart_with_huge_pages(argv);
   if (const std::optional<int> status = parse_command_line(app, argc, argv)) return *status;
   configure_blas_threads();
   return run_reporting_errors(app.get_name(), body);

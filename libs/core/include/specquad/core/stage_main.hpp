@@ -23,7 +23,13 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv);
 /// <message>" on stderr and 2/3/4 (errors.hpp; 3 for out of memory).
 int run_reporting_errors(const std::string& program, const std::function<void()>& body);
 
-/// parse_command_line, then OpenBLAS on one thread (unless OPENBLAS_NUM_THREADS is set), then
+/// Restarts the program (execv of /proc/self/exe with the same argv) with
+/// GLIBC_TUNABLES=glibc.malloc.hugetlb=1, so that malloc asks for transparent huge pages; does
+/// nothing (returns) if GLIBC_TUNABLES is already set, even empty (the way to opt out, e.g. under
+/// valgrind), or if the kernel's THP setting is not "madvise". Call it first in main.
+void restart_with_huge_pages(char** argv);
+
+/// restart_with_huge_pages, parse_command_line, then OpenBLAS on one thread (unless OPENBLAS_NUM_THREADS is set), then
 /// run_reporting_errors(body); returns the exit status. Every stage's main is this one call.
 int stage_main(CLI::App& app, int argc, char** argv, const std::function<void()>& body);
 
