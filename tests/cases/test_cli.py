@@ -241,3 +241,37 @@ def case_bench_qe_floor_usage():
     expect_one_line_error("bench-qe-floor", [harness.OUT, "0"], ["REPEATS:", "[1, 100] runs"])
     expect_one_line_error("bench-qe-floor", [harness.OUT, "many"], ["REPEATS:", "not a number"])
     expect_one_line_error("bench-qe-floor", [harness.OUT / "missing"], ["not a state"])
+
+
+def case_huge_page_restart_keeps_command_and_bytes():
+    """Every stage restarts itself once with glibc's malloc on transparent huge pages unless
+    GLIBC_TUNABLES is set (docs/DESIGN.md "Huge pages"); it does so where the kernel grants huge
+    pages on request (THP setting "madvise") and then says so under -v. With and without the
+    restart the states are the same bytes, and the manifest records the command as typed."""
+    import os
+    import pathlib
+    os.environ.pop("GLIBC_TUNABLES", None)
+    thp = pathlib.Path("/sys/kernel/mm/transparent_hugepage/enabled")
+    on_request = thp.exists() and "[madvise]" in thp.read_text()
+    line = "malloc on transparent huge pages"
+    states = {}
+    for label, env, restarts in (("restarted", None, on_request),
+                                 ("opted-out", {"GLIBC_TUNABLES": ""}, False)):
+        out = harness.OUT / label
+        run("prep-features", "--mesh", harness.example("square"), "--out", out / "prep",
+            "--target-quads", 64, env=env)
+        ops = run("build-operators", "--in", out / "prep", "--out", out / "ops", "-v", env=env)
+        expect_equal(line in ops.stderr, restarts, f"{label}: '{line}' in build-operators -v")
+        run("solve-qe", "--in", out / "ops", "--out", out / "qe", env=env)
+        states[label] = out
+    for stage in ("prep", "ops", "qe"):
+        a, b = states["restarted"] / stage, states["opted-out"] / stage
+        names = sorted(p.name for p in a.iterdir() if p.name != "manifest.json")
+        expect(names == sorted(p.name for p in b.iterdir() if p.name != "manifest.json"),
+               f"{stage}: different files")
+        for name in names:
+            expect((a / name).read_bytes() == (b / name).read_bytes(),
+                   f"{stage}/{name} differs with and without the huge-page restart")
+        command = harness.manifest(a)["command"]
+        expect(command.startswith(str(harness.BIN / harness.manifest(a)["stage"])) and
+               str(a) in command, f"{stage}: manifest command {command!r}")

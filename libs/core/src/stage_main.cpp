@@ -15,6 +15,7 @@
 
 namespace specquad {
 namespace {
+constexpr const char* kHugePageTunable = "glibc.malloc.hugetlb=1";
 bool g_quiet = false;
 bool g_verbose = false;
 
@@ -64,7 +65,7 @@ std::string parse_error_message(CLI::App& app, const CLI::ParseError& e) {
 // program simply goes on with 4 KiB pages; the variable stays set, so nothing loops.
 void restart_with_huge_pages(char** argv) {
   if (std::getenv("GLIBC_TUNABLES") || !huge_pages_on_request()) return;
-  if (setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 0) != 0) return;
+  if (setenv("GLIBC_TUNABLES", kHugePageTunable, 0) != 0) return;
   execv("/proc/self/exe", argv);
 }
 
@@ -108,6 +109,10 @@ int run_reporting_errors(const std::string& program, const std::function<void()>
 int stage_main(CLI::App& app, int argc, char** argv, const std::function<void()>& body) {
   restart_with_huge_pages(argv);
   if (const std::optional<int> status = parse_command_line(app, argc, argv)) return *status;
+  if (const char* tunables = std::getenv("GLIBC_TUNABLES");
+      tunables && std::string(tunables) == kHugePageTunable)
+    log_detail(app.get_name() + ": malloc on transparent huge pages (GLIBC_TUNABLES=" +
+               std::string(tunables) + ")");
   configure_blas_threads();
   return run_reporting_errors(app.get_name(), body);
 }
