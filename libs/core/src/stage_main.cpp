@@ -59,9 +59,9 @@ std::string parse_error_message(CLI::App& app, const CLI::ParseError& e) {
 }  // namespace
 
 // Every stage first-touches tens to hundreds of MiB (CHOLMOD's factor, the stencil matrices); with
-// 4 KiB pages that is one page fault per 4 KiB, and in a virtual machine the faults took a third of the time
-// (fandisk's pipeline 9.2 s -> 6.2 s of stage time with huge pages; docs/DESIGN.md "Huge pages").
-// The tunable can only be read by glibc at start-up, hence the exec. If the exec fails the
+// 4 KiB pages that is one page fault per 4 KiB, and in a virtual machine the faults took a third of
+// the time (fandisk's pipeline 9.2 s -> 6.2 s of stage time with huge pages; docs/DESIGN.md "Huge
+// pages"). The tunable can only be read by glibc at start-up, hence the exec. If the exec fails the
 // program simply goes on with 4 KiB pages; the variable stays set, so nothing loops.
 void restart_with_huge_pages(char** argv) {
   if (std::getenv("GLIBC_TUNABLES") || !huge_pages_on_request()) return;
@@ -111,8 +111,8 @@ int stage_main(CLI::App& app, int argc, char** argv, const std::function<void()>
   if (const std::optional<int> status = parse_command_line(app, argc, argv)) return *status;
   if (const char* tunables = std::getenv("GLIBC_TUNABLES");
       tunables && std::string(tunables) == kHugePageTunable)
-    log_detail(app.get_name() + ": malloc on transparent huge pages (GLIBC_TUNABLES=" +
-               std::string(tunables) + ")");
+    log_detail(app.get_name() +
+               ": malloc on transparent huge pages (GLIBC_TUNABLES=" + std::string(tunables) + ")");
   configure_blas_threads();
   return run_reporting_errors(app.get_name(), body);
 }

@@ -246,10 +246,61 @@ struct Element {
   std::array<double, 3> weight{};
 };
 
-System allocate(const std::vector<Element>& elements, int n_unknowns) {
+/// Half the cotangent of the angle at corner k of input face t, clamped like harmonic_weights.
+double face_weight(const BarycentricSubdivision& bs, int t, int k) {
+  const Eigen::Vector3d o = bs.X.row(bs.F(t, k));
+  const Eigen::Vector3d a = Eigen::Vector3d(bs.X.row(bs.F(t, (k + 1) % 3))) - o;
+  const Eigen::Vector3d b = Eigen::Vector3d(bs.X.row(bs.F(t, (k + 2) % 3))) - o;
+  const double cross = a.cross(b).norm();
+  return std::max(0.5 * (cross > 0 ? a.dot(b) / cross : 0.0), 1e-4);
+}
+
+/// The energy's elements: an input face whose six small triangles lie in one valid cell and
+/// whose midpoints and barycentre are interpolated is one linear triangle (cotangent weights of
+/// the face); every other small triangle of a valid cell is its own element. They are computed
+/// on the fly each time they are visited, never stored: stored, they took 250 MiB on fandisk
+/// (half a million elements of 430 bytes) and the page faults of that memory were a fifth of
+/// param-relax's time.
+struct ElementSource {
+  const RelaxationInput& in;
+  const Gluing& g;
+  const Constraints& c;
+  const Reduction& red;
+
+  /// Calls visit(const Element&) for every element, in input-face order.
+  template <class Visit>
+  void for_each(Visit&& visit) const {
+    const BarycentricSubdivision& bs = *in.bs;
+    const auto& cell = in.patches->triangle_cell;
+    Element el;
+    for (int t = 0; t < bs.n_faces; ++t) {
+      bool clean = in.patches->cells[cell[6 * t]].valid && red.interpolated[bs.face_vertex(t)];
+      for (int j = 1; j < 6 && clean; ++j) clean = cell[6 * t + j] == cell[6 * t];
+      for (int k = 0; k < 3 && clean; ++k) clean = red.interpolated[bs.T(6 * t + 2 * k, 1)];
+      if (clean) {
+        for (int k = 0; k < 3; ++k) {
+          el.corner[k] = corner_expansion(in, g, c, red, 3 * (6 * t + 2 * k));  // F(t,k)
+          el.weight[k] = face_weight(bs, t, (k + 2) % 3);  // edge k is opposite corner k+2
+        }
+        visit(el);
+        continue;
+      }
+      for (int s = 6 * t; s < 6 * t + 6; ++s) {
+        if (!in.patches->cells[cell[s]].valid) continue;
+        for (int i = 0; i < 3; ++i) {
+          el.corner[i] = corner_expansion(in, g, c, red, 3 * s + i);
+          el.weight[i] = (*in.weights)(s, i);
+        }
+        visit(el);
+      }
+    }
+  }
+};
+
+System allocate(const ElementSource& elements, int n_unknowns) {
   std::vector<std::vector<int>> nb(n_unknowns);
   for (int x = 0; x < n_unknowns; ++x) nb[x].push_back(x);
-  for (const Element& el : elements) {
+  elements.for_each([&](const Element& el) {
     std::array<int, 9> pts{};
     int n = 0;
     for (const Expansion& e : el.corner)
@@ -257,7 +308,7 @@ System allocate(const std::vector<Element>& elements, int n_unknowns) {
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
         if (pts[i] != pts[j]) nb[pts[i]].push_back(pts[j]);
-  }
+  });
   System sys;
   sys.offsets.assign(1, 0);
   for (auto& l : nb) {
@@ -285,12 +336,12 @@ System allocate(const std::vector<Element>& elements, int n_unknowns) {
 
 /// Adds w |E_a - E_b|^2 for each edge of each small triangle: the three edges are summed into
 /// one small dense form over the triangle's points first, then scattered once per point pair.
-void assemble(const std::vector<Element>& elements, System& sys) {
+void assemble(const ElementSource& elements, System& sys) {
   constexpr int kMaxPoints = 9;
   std::array<int, kMaxPoints> pts{};
   Eigen::Matrix<double, 2 * kMaxPoints, 2 * kMaxPoints> h;
   Eigen::Matrix<double, 2 * kMaxPoints, 1> grad;
-  for (const Element& el : elements) {
+  elements.for_each([&](const Element& el) {
     int n = 0;
     auto slot = [&](int x) {
       for (int j = 0; j < n; ++j)
@@ -330,7 +381,7 @@ void assemble(const std::vector<Element>& elements, System& sys) {
         col1[0] += h(2 * u, 2 * v + 1), col1[1] += h(2 * u + 1, 2 * v + 1);
       }
     }
-  }
+  });
 }
 
 /// A small pull of every unknown towards its starting value (the per-cell maps), which removes
@@ -376,49 +427,6 @@ void eliminate(const Constraints& c, const Reduction& red, System& sys) {
     if (fixed[k]) sys.g(k) = val(k);
 }
 
-/// Half the cotangent of the angle at corner k of input face t, clamped like harmonic_weights.
-double face_weight(const BarycentricSubdivision& bs, int t, int k) {
-  const Eigen::Vector3d o = bs.X.row(bs.F(t, k));
-  const Eigen::Vector3d a = Eigen::Vector3d(bs.X.row(bs.F(t, (k + 1) % 3))) - o;
-  const Eigen::Vector3d b = Eigen::Vector3d(bs.X.row(bs.F(t, (k + 2) % 3))) - o;
-  const double cross = a.cross(b).norm();
-  return std::max(0.5 * (cross > 0 ? a.dot(b) / cross : 0.0), 1e-4);
-}
-
-/// The energy's elements: an input face whose six small triangles lie in one valid cell and
-/// whose midpoints and barycentre are interpolated is one linear triangle (cotangent weights of
-/// the face); every other small triangle of a valid cell is its own element.
-std::vector<Element> energy_elements(const RelaxationInput& in, const Gluing& g,
-                                     const Constraints& c, const Reduction& red) {
-  const BarycentricSubdivision& bs = *in.bs;
-  const auto& cell = in.patches->triangle_cell;
-  std::vector<Element> out;
-  for (int t = 0; t < bs.n_faces; ++t) {
-    bool clean = in.patches->cells[cell[6 * t]].valid && red.interpolated[bs.face_vertex(t)];
-    for (int j = 1; j < 6 && clean; ++j) clean = cell[6 * t + j] == cell[6 * t];
-    for (int k = 0; k < 3 && clean; ++k) clean = red.interpolated[bs.T(6 * t + 2 * k, 1)];
-    if (clean) {
-      Element el;
-      for (int k = 0; k < 3; ++k) {
-        el.corner[k] = corner_expansion(in, g, c, red, 3 * (6 * t + 2 * k));  // F(t,k)
-        el.weight[k] = face_weight(bs, t, (k + 2) % 3);  // edge k is opposite corner k+2
-      }
-      out.push_back(el);
-      continue;
-    }
-    for (int s = 6 * t; s < 6 * t + 6; ++s) {
-      if (!in.patches->cells[cell[s]].valid) continue;
-      Element el;
-      for (int i = 0; i < 3; ++i) {
-        el.corner[i] = corner_expansion(in, g, c, red, 3 * s + i);
-        el.weight[i] = (*in.weights)(s, i);
-      }
-      out.push_back(el);
-    }
-  }
-  return out;
-}
-
 Eigen::Vector2d evaluate(const Expansion& e, const Eigen::VectorXd& q) {
   Eigen::Vector2d uv = e.c;
   for (int j = 0; j < e.n; ++j) uv += e.R[j] * q.segment<2>(2 * e.point[j]);
@@ -444,7 +452,7 @@ RelaxationResult seamless_relaxation(const RelaxationInput& in) {
   const Gluing g = glue(bs, *in.patches, pc);
   const Constraints c = constraints(in, g);
   const Reduction red = reduce(in, pc, g, c);
-  const std::vector<Element> elements = energy_elements(in, g, c, red);
+  const ElementSource elements{in, g, c, red};
   System sys = allocate(elements, red.n_unknowns);
   assemble(elements, sys);
   regularise(in, pc, g, red, sys);

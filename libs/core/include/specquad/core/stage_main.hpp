@@ -29,8 +29,9 @@ int run_reporting_errors(const std::string& program, const std::function<void()>
 /// valgrind), or if the kernel's THP setting is not "madvise". Call it first in main.
 void restart_with_huge_pages(char** argv);
 
-/// restart_with_huge_pages, parse_command_line, then OpenBLAS on one thread (unless OPENBLAS_NUM_THREADS is set), then
-/// run_reporting_errors(body); returns the exit status. Every stage's main is this one call.
+/// restart_with_huge_pages, parse_command_line, then OpenBLAS on one thread (unless
+/// OPENBLAS_NUM_THREADS is set), then run_reporting_errors(body); returns the exit status. Every
+/// stage's main is this one call.
 int stage_main(CLI::App& app, int argc, char** argv, const std::function<void()>& body);
 
 /// The command line as one shell-quoted string (for manifests).
