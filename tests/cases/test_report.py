@@ -68,6 +68,22 @@ def case_square_layout():
     expect(m["feature_alignment_fraction_boundary"] > 0.99, "layout edges run along the boundary")
     expect(m["feature_alignment_fraction_feature"] is None, "the square has no feature curves")
     expect(m["size_rms_log2_ratio"] < 0.5, "uniform density: near-uniform cells")
+    # The worst quads: ten, lowest first; each is the (quad+1)-th face of the obj at its centroid.
+    worst = m["worst_quads"]
+    expect_equal(len(worst), 10, "worst quads listed")
+    expect_equal(worst[0]["scaled_jacobian"], m["min_scaled_jacobian"], "first worst quad's SJ")
+    expect(all(a["scaled_jacobian"] <= b["scaled_jacobian"] for a, b in zip(worst, worst[1:])),
+           "worst quads sorted")
+    verts = [[float(x) for x in l.split()[1:4]] for l in obj.read_text().splitlines()
+             if l.startswith("v ")]
+    faces = [[int(x.split("/")[0]) - 1 for x in l.split()[1:]] for l in obj.read_text().splitlines()
+             if l.startswith("f ")]
+    for w in worst:
+        centre = [sum(verts[v][k] for v in faces[w["quad"]]) / 4 for k in range(3)]
+        expect(max(abs(a - b) for a, b in zip(centre, w["centroid"])) < 1e-9,
+               f"quad {w['quad']}: centroid {w['centroid']} against the obj's {centre}")
+    expect("worst quad (0-based)" in r.stdout and f" {worst[0]['quad']} at (" in r.stdout,
+           "the table names the worst quad")
     expect_equal([i["name"] for i in doc["inputs"]], ["mesh", "prep"], "inputs")
     rq = run("mesh-report", "--quiet", "--mesh", obj, "--prep", prep, "--out",
              harness.OUT / "quiet" / "report.json", check=False)

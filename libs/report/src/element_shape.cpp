@@ -34,6 +34,23 @@ void add_jacobian_figures(const std::vector<double>& sj, ShapeFigures& out) {
   out.fraction_inverted = out.n_inverted / n;
 }
 
+/// The `count` quads of lowest scaled Jacobian, lowest first (ties by index).
+std::vector<WorstQuad> worst_quads(const Eigen::MatrixXd& V, const Eigen::MatrixXi& Q,
+                                   const std::vector<double>& sj, int count) {
+  std::vector<int> order(sj.size());
+  for (std::size_t q = 0; q < order.size(); ++q) order[q] = static_cast<int>(q);
+  const auto listed = std::min<std::size_t>(static_cast<std::size_t>(count), order.size());
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(listed), order.end(),
+                    [&](int a, int b) { return sj[a] != sj[b] ? sj[a] < sj[b] : a < b; });
+  std::vector<WorstQuad> out;
+  for (std::size_t k = 0; k < listed; ++k) {
+    const int q = order[k];
+    const QuadCorners p = quad_corners(V, Q, q);
+    out.push_back({q, sj[q], (p[0] + p[1] + p[2] + p[3]) / 4.0});
+  }
+  return out;
+}
+
 }  // namespace
 
 ShapeFigures shape_figures(const Eigen::MatrixXd& V, const Eigen::MatrixXi& Q) {
@@ -58,6 +75,7 @@ ShapeFigures shape_figures(const Eigen::MatrixXd& V, const Eigen::MatrixXi& Q) {
     aspect_sum += ar;
   }
   add_jacobian_figures(sj, out);
+  out.worst = worst_quads(V, Q, sj, kWorstQuadsListed);
   out.min_angle_deg = min_angle;
   out.max_angle_deg = max_angle;
   out.mean_angle_deviation_deg = deviation / (4.0 * nq);

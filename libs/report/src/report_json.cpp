@@ -35,6 +35,15 @@ Json valence_json(const ValenceFigures& v) {
               {"n_nonmanifold_edges", v.n_nonmanifold_edges}};
 }
 
+Json worst_quads_json(const std::vector<WorstQuad>& worst) {
+  Json out = Json::array();
+  for (const WorstQuad& w : worst)
+    out.push_back(Json{{"quad", w.quad},
+                       {"scaled_jacobian", number(w.scaled_jacobian)},
+                       {"centroid", {w.centroid.x(), w.centroid.y(), w.centroid.z()}}});
+  return out;
+}
+
 Json shape_json(const ShapeFigures& s) {
   return Json{
       {"min_scaled_jacobian", number(s.min_scaled_jacobian)},
@@ -47,7 +56,8 @@ Json shape_json(const ShapeFigures& s) {
       {"max_angle_deg", number(s.max_angle_deg)},
       {"mean_angle_deviation_deg", number(s.mean_angle_deviation_deg)},
       {"max_aspect_ratio", number(s.max_aspect_ratio)},
-      {"mean_aspect_ratio", number(s.mean_aspect_ratio)}};
+      {"mean_aspect_ratio", number(s.mean_aspect_ratio)},
+      {"worst_quads", worst_quads_json(s.worst)}};
 }
 
 Json distance_json(const DistanceFigures& d) {
@@ -114,6 +124,14 @@ std::string summary_table(const QualityReport& r) {
   s += line("scaled Jacobian mean", r.shape.mean_scaled_jacobian);
   s += line("fraction scaled Jacobian < 0.5", r.shape.fraction_scaled_jacobian_below_half);
   s += line("inverted quads", r.shape.n_inverted);
+  if (!r.shape.worst.empty()) {
+    const WorstQuad& w = r.shape.worst.front();
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "  %-36s %12d at (%.6g, %.6g, %.6g), scaled Jacobian %.3g\n",
+                  "worst quad (0-based)", w.quad, w.centroid.x(), w.centroid.y(), w.centroid.z(),
+                  w.scaled_jacobian);
+    s += buf;
+  }
   s += line("angle min", r.shape.min_angle_deg, "deg");
   s += line("angle max", r.shape.max_angle_deg, "deg");
   s += line("mean |angle - 90|", r.shape.mean_angle_deviation_deg, "deg");

@@ -52,6 +52,35 @@ TEST_CASE(
   CHECK(s.fraction_inverted == Approx(0.5));
   CHECK(s.fraction_scaled_jacobian_below_half == Approx(0.5));
   CHECK(s.max_aspect_ratio == Approx(3.0));
+  REQUIRE(s.worst.size() == 2);  // fewer quads than kWorstQuadsListed: all, worst first
+  CHECK(s.worst[0].quad == 0);
+  CHECK(s.worst[0].scaled_jacobian == s.min_scaled_jacobian);
+  CHECK(s.worst[0].centroid.isApprox(Eigen::Vector3d(0.3, 0.3, 0)));
+  CHECK(s.worst[1].quad == 1);
+  CHECK(s.worst[1].centroid.isApprox(Eigen::Vector3d(3.5, 0.5, 0)));
+}
+
+TEST_CASE("the worst quads listed are the lowest scaled Jacobians, ties by index") {
+  const double shear = 25.0 * std::numbers::pi / 180.0;
+  auto m = test::grid_quad_mesh(5, 1.0, shear);  // 25 quads, all with SJ cos(25 deg)
+  // Push one interior vertex so that the quads around it get worse, unequally.
+  const int moved = 6 * 2 + 2;  // grid vertex (2, 2) of the 6 x 6 vertices
+  m.V(moved, 0) += 0.35;
+  const ShapeFigures s = shape_figures(m.V, m.Q);
+  REQUIRE(static_cast<int>(s.worst.size()) == kWorstQuadsListed);
+  CHECK(s.worst[0].scaled_jacobian == s.min_scaled_jacobian);
+  for (std::size_t k = 1; k < s.worst.size(); ++k) {
+    const WorstQuad &a = s.worst[k - 1], &b = s.worst[k];
+    CHECK((a.scaled_jacobian < b.scaled_jacobian ||
+           (a.scaled_jacobian == b.scaled_jacobian && a.quad < b.quad)));
+  }
+  // The worst quad has the moved vertex among its corners; every listed one is below the rest.
+  const WorstQuad& w = s.worst[0];
+  CHECK((m.Q.row(w.quad).array() == moved).any());
+  int below = 0;
+  for (int q = 0; q < m.Q.rows(); ++q)
+    below += scaled_jacobian(quad_corners(m.V, m.Q, q)) < s.worst.back().scaled_jacobian;
+  CHECK(below < kWorstQuadsListed);
 }
 
 TEST_CASE("a non-planar quad's normal is along its diagonals' cross product") {

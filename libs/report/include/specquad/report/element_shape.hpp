@@ -3,6 +3,7 @@
 // (docs/QUALITY.md, "Element shape"), and their statistics over a mesh.
 
 #include <array>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -35,6 +36,17 @@ std::array<double, 4> corner_angles_deg(const QuadCorners& p);
 /// Aspect ratio: longest edge / shortest edge (>= 1); +infinity if an edge has zero length.
 double aspect_ratio(const QuadCorners& p);
 
+/// One of a mesh's worst-shaped quads, for finding it: its row in Q (0-based; the (quad+1)-th face
+/// of quad.obj), its scaled Jacobian, and its centroid (mean of the four corners, V's coordinates).
+struct WorstQuad {
+  int quad = -1;
+  double scaled_jacobian = 0;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+};
+
+/// How many quads shape_figures lists in ShapeFigures::worst.
+constexpr int kWorstQuadsListed = 10;
+
 /// Shape statistics over all quads of a mesh. Angles in degrees. NaN where there are no quads.
 struct ShapeFigures {
   double min_scaled_jacobian = 0;
@@ -48,6 +60,9 @@ struct ShapeFigures {
   double mean_angle_deviation_deg = 0;  ///< mean over all corners of |angle - 90|
   double max_aspect_ratio = 0;
   double mean_aspect_ratio = 0;
+  /// The kWorstQuadsListed quads of lowest scaled Jacobian (fewer if the mesh has fewer), lowest
+  /// first, ties by quad index.
+  std::vector<WorstQuad> worst;
 };
 
 /// The statistics over the quads Q (#Q x 4) of V.
