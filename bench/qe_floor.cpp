@@ -92,7 +92,8 @@ void run(const std::string& dir, int repeats) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  restart_with_huge_pages(argv);  // as every stage does, so that floor and stages compare
+  // Huge pages as every stage, so that floor and stages compare; OpenBLAS keeps its threads.
+  restart_with_huge_pages(argv, false);
   CLI::App app{
       "bench-qe-floor: times solve-qe's two solvers (al-cholmod, kkt-umfpack) against the floor, "
       "one AMD analysis plus one supernodal numeric Cholesky of H = (L - lambda I)^T (L - lambda "

@@ -63,9 +63,14 @@ std::string parse_error_message(CLI::App& app, const CLI::ParseError& e) {
 // the time (fandisk's pipeline 9.2 s -> 6.2 s of stage time with huge pages; docs/DESIGN.md "Huge
 // pages"). The tunable can only be read by glibc at start-up, hence the exec. If the exec fails the
 // program simply goes on with 4 KiB pages; the variable stays set, so nothing loops.
-void restart_with_huge_pages(char** argv) {
+// With one_blas_thread the restarted program also has OPENBLAS_NUM_THREADS=1 unless it was set:
+// the one thread configure_blas_threads would choose anyway, but decided before OpenBLAS loads, so
+// that it starts no worker thread (which otherwise spins for about 0.1 s of a core at start-up,
+// a third of subdivide's CPU time on fandisk).
+void restart_with_huge_pages(char** argv, bool one_blas_thread) {
   if (std::getenv("GLIBC_TUNABLES") || !huge_pages_on_request()) return;
   if (setenv("GLIBC_TUNABLES", kHugePageTunable, 0) != 0) return;
+  if (one_blas_thread) setenv("OPENBLAS_NUM_THREADS", "1", 0);
   execv("/proc/self/exe", argv);
 }
 
@@ -107,7 +112,7 @@ int run_reporting_errors(const std::string& program, const std::function<void()>
 }
 
 int stage_main(CLI::App& app, int argc, char** argv, const std::function<void()>& body) {
-  restart_with_huge_pages(argv);
+  restart_with_huge_pages(argv, true);
   if (const std::optional<int> status = parse_command_line(app, argc, argv)) return *status;
   if (const char* tunables = std::getenv("GLIBC_TUNABLES");
       tunables && std::string(tunables) == kHugePageTunable)

@@ -26,8 +26,10 @@ int run_reporting_errors(const std::string& program, const std::function<void()>
 /// Restarts the program (execv of /proc/self/exe with the same argv) with
 /// GLIBC_TUNABLES=glibc.malloc.hugetlb=1, so that malloc asks for transparent huge pages; does
 /// nothing (returns) if GLIBC_TUNABLES is already set, even empty (the way to opt out, e.g. under
-/// valgrind), or if the kernel's THP setting is not "madvise". Call it first in main.
-void restart_with_huge_pages(char** argv);
+/// valgrind), or if the kernel's THP setting is not "madvise". With one_blas_thread the restarted
+/// program also gets OPENBLAS_NUM_THREADS=1 if it was unset (stages: the thread count they use
+/// anyway, now without OpenBLAS's spinning worker thread). Call it first in main.
+void restart_with_huge_pages(char** argv, bool one_blas_thread);
 
 /// restart_with_huge_pages, parse_command_line, then OpenBLAS on one thread (unless
 /// OPENBLAS_NUM_THREADS is set), then run_reporting_errors(body); returns the exit status. Every
