@@ -70,8 +70,12 @@ std::string parse_error_message(CLI::App& app, const CLI::ParseError& e) {
 void restart_with_huge_pages(char** argv, bool one_blas_thread) {
   if (std::getenv("GLIBC_TUNABLES") || !huge_pages_on_request()) return;
   if (setenv("GLIBC_TUNABLES", kHugePageTunable, 0) != 0) return;
-  if (one_blas_thread) setenv("OPENBLAS_NUM_THREADS", "1", 0);
+  const bool set_blas = one_blas_thread && !std::getenv("OPENBLAS_NUM_THREADS") &&
+                        setenv("OPENBLAS_NUM_THREADS", "1", 0) == 0;
   execv("/proc/self/exe", argv);
+  // Still here: the exec failed. OpenBLAS is loaded with its default threads already, so the
+  // variable must go again for configure_blas_threads to set one thread.
+  if (set_blas) unsetenv("OPENBLAS_NUM_THREADS");
 }
 
 void add_common_options(CLI::App& app) {
