@@ -6,9 +6,11 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <thread>
 #include <type_traits>
 
 #include "specquad/core/errors.hpp"
+#include "supernodal_solve.hpp"
 
 namespace specquad::qe {
 
@@ -25,6 +27,9 @@ struct CholmodFactor::State {
   cholmod_dense* e = nullptr;
   bool factorized = false;
   Method method;
+  // The two-thread split of a supernodal factor's tree (supernodal_solve.hpp); made by the first
+  // solve after an analysis, kept by refactorisations (they keep the structure).
+  std::unique_ptr<detail::SupernodalSchedule> schedule;
 
   State(Method m, Ordering ordering) : method(m) {
     cholmod_l_start(&common);
@@ -51,11 +56,15 @@ struct CholmodFactor::State {
     if (x) cholmod_l_free_dense(&x, &common);
     if (y) cholmod_l_free_dense(&y, &common);
     if (e) cholmod_l_free_dense(&e, &common);
+    schedule.reset();
     factorized = false;
   }
 };
 
 namespace {
+
+/// Factor size from which solve() runs its two halves on two threads.
+constexpr std::size_t kParallelSolveEntries = 2'000'000;
 
 using RowMajorMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, std::int64_t>;
 
@@ -237,7 +246,24 @@ Eigen::MatrixXd CholmodFactor::solve_columns(const Eigen::Ref<const Eigen::Matri
 }
 
 Eigen::VectorXd CholmodFactor::solve(const Eigen::Ref<const Eigen::VectorXd>& b) const {
-  return solve_columns(b);
+  const cholmod_factor* L = state_->factor;
+  if (!state_->factorized || !L->is_super || !L->is_ll || L->xtype != CHOLMOD_REAL ||
+      b.rows() != rows())
+    return solve_columns(b);  // which also reports the errors
+  if (!state_->schedule)
+    state_->schedule =
+        std::make_unique<detail::SupernodalSchedule>(detail::split_supernodal_tree(*L));
+  const auto* perm = static_cast<const std::int64_t*>(L->Perm);
+  const Eigen::Index n = b.rows();
+  Eigen::VectorXd y(n);
+  for (Eigen::Index k = 0; k < n; ++k) y(k) = b(perm[k]);
+  // Below a few million entries a second thread costs more than it saves; same result either way.
+  const bool parallel =
+      L->xsize >= kParallelSolveEntries && std::thread::hardware_concurrency() > 1;
+  detail::supernodal_solve(*L, *state_->schedule, y.data(), parallel);
+  Eigen::VectorXd x(n);
+  for (Eigen::Index k = 0; k < n; ++k) x(perm[k]) = y(k);
+  return x;
 }
 
 bool CholmodFactor::factorized() const {
