@@ -105,6 +105,7 @@ void fill_metrics(const vibration::VibrationResult& r, const vibration::Vibratio
   m["factor_seconds"] = r.factor_seconds;
   m["solve_seconds"] = r.solve_seconds;
   m["factor_nnz"] = r.factor_nnz;
+  m["factor_ordering"] = r.factor_ordering;
   m["factorizations"] = r.factorizations;
   m["cg_iterations"] = r.cg_iterations;
   m["cg_seconds"] = r.cg_seconds;

@@ -48,7 +48,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <string>
+#include <thread>
 
 #include "specquad/core/errors.hpp"
 #include "specquad/qe/cholmod_factor.hpp"
@@ -183,6 +185,73 @@ void set_damping(NormalRows& nr, Eigen::Index n, double mu) {
   std::fill(v, v + n, std::sqrt(mu));
 }
 
+/// The factorisations of G^T G = J^T J + mu I. A METIS ordering gives about 20% less fill than
+/// AMD (beetle: 28.3M against 35.4M entries), which every later factorisation and CG iteration
+/// profits from, but its analysis costs about one and a half numeric factorisations. So the first
+/// factorisation uses AMD, quick to compute, while a second thread analyses with METIS; every
+/// later factorisation uses the METIS analysis (waiting for it if it is not done). Which analysis
+/// factorises which step depends only on the count of factorisations, never on the threads'
+/// timing: the result is the same bytes on one core or two.
+class NormalFactor {
+ public:
+  using RowMajor = Eigen::SparseMatrix<double, Eigen::RowMajor, std::int64_t>;
+
+  /// Starts the METIS analysis of G's pattern on a second thread and analyses it with AMD.
+  explicit NormalFactor(const RowMajor& G)
+      : pattern_(G),
+        amd_(qe::CholmodFactor::Method::SupernodalLLT, qe::CholmodFactor::Ordering::Amd),
+        metis_(qe::CholmodFactor::Method::SupernodalLLT, qe::CholmodFactor::Ordering::Metis) {
+    metis_thread_ = std::jthread([this] {
+      try {
+        metis_.analyze_normal(pattern_);
+      } catch (...) {
+        metis_error_ = std::current_exception();
+      }
+    });
+    const auto t0 = Clock::now();
+    amd_.analyze_normal(G);
+    analyze_seconds_ = seconds_since(t0);
+  }
+  NormalFactor(const NormalFactor&) = delete;
+  NormalFactor& operator=(const NormalFactor&) = delete;
+
+  /// Numeric factorisation of G^T G (G with the analysed pattern): the first with the AMD
+  /// analysis, later ones with METIS's. Throws SolverError as CholmodFactor::factorize_normal.
+  void factorize(const RowMajor& G, const std::string& label) {
+    if (factorizations_ == 1) {
+      const auto t0 = Clock::now();
+      metis_thread_.join();
+      analyze_seconds_ += seconds_since(t0);  // the wait, if METIS is not done yet
+      if (metis_error_) std::rethrow_exception(metis_error_);
+      amd_ = qe::CholmodFactor();  // frees the first factor
+      pattern_ = RowMajor();
+    }
+    const auto t0 = Clock::now();
+    (factorizations_ == 0 ? amd_ : metis_).factorize_normal(G, label);
+    factor_seconds_ += seconds_since(t0);
+    ++factorizations_;
+  }
+
+  /// The last factorisation.
+  const qe::CholmodFactor& factor() const { return factorizations_ <= 1 ? amd_ : metis_; }
+  bool factorized() const { return factorizations_ > 0 && factor().factorized(); }
+  /// Time the caller spent in the AMD analysis and waiting for METIS's.
+  double analyze_seconds() const { return analyze_seconds_; }
+  /// Time in numeric factorisations.
+  double factor_seconds() const { return factor_seconds_; }
+  /// "amd" until the second factorisation, then "metis".
+  std::string ordering() const { return factor().ordering(); }
+
+ private:
+  RowMajor pattern_;  // the METIS thread's copy of G (it reads only the pattern)
+  qe::CholmodFactor amd_, metis_;
+  std::exception_ptr metis_error_;
+  int factorizations_ = 0;
+  double analyze_seconds_ = 0.0, factor_seconds_ = 0.0;
+  // Last, so that it is destroyed (joined) first, also when the constructor throws.
+  std::jthread metis_thread_;
+};
+
 /// Conjugate-gradient iterations on the last factor before a step gives up and refactors.
 constexpr int kMaxCgIterations = 20;
 /// A step whose CG needed more than this many iterations marks the factor as stale: the next step
@@ -276,11 +345,7 @@ VibrationResult enhance_vibration(const VibrationProblem& p, const VibrationOpti
   double mu_rel = 1e-4;
   if (o.iterations > 0) {
     NormalRows nr = make_normal_rows(s);
-    qe::CholmodFactor chol(qe::CholmodFactor::Method::SupernodalLLT,
-                           qe::CholmodFactor::Ordering::Metis);
-    auto t0 = Clock::now();
-    chol.analyze_normal(nr.G);
-    res.analyze_seconds = seconds_since(t0);
+    NormalFactor chol(nr.G);
     double mu_scale = 0.0;
     int last_cg = 0;  // CG iterations of the last step solved on the factor
     for (int it = 0; it < o.iterations; ++it) {
@@ -298,9 +363,9 @@ VibrationResult enhance_vibration(const VibrationProblem& p, const VibrationOpti
         Eigen::VectorXd step;
         bool solved = false;
         if (chol.factorized() && o.step_tolerance > 0 && last_cg <= kStaleAfterCgIterations) {
-          t0 = Clock::now();
+          auto t0 = Clock::now();
           const StaleFactorCg cg =
-              stale_factor_cg(nr.G, chol, gradient, o.step_tolerance, kMaxCgIterations);
+              stale_factor_cg(nr.G, chol.factor(), gradient, o.step_tolerance, kMaxCgIterations);
           res.cg_seconds += seconds_since(t0);
           res.cg_iterations += cg.iterations;
           last_cg = cg.iterations;
@@ -310,11 +375,9 @@ VibrationResult enhance_vibration(const VibrationProblem& p, const VibrationOpti
           }
         }
         if (!solved) {
-          t0 = Clock::now();
-          chol.factorize_normal(nr.G, "J^T J + mu I (vibration enhancement)");
-          res.factor_seconds += seconds_since(t0);
+          chol.factorize(nr.G, "J^T J + mu I (vibration enhancement)");
           ++res.factorizations;
-          step = chol.solve(gradient);
+          step = chol.factor().solve(gradient);
           last_cg = 0;
         }
         const Eigen::VectorXd f_try = res.f - step;
@@ -334,7 +397,10 @@ VibrationResult enhance_vibration(const VibrationProblem& p, const VibrationOpti
       ++res.iterations;
       if (o.on_iteration) o.on_iteration(res.iterations, current.total);
     }
-    res.factor_nnz = chol.factor_nnz();
+    res.factor_nnz = chol.factor().factor_nnz();
+    res.factor_ordering = chol.ordering();
+    res.analyze_seconds = chol.analyze_seconds();
+    res.factor_seconds = chol.factor_seconds();
     res.final_damping = mu_rel;
   }
   res.ratio = amplitude_ratio(s.stencils, res.f, p.lambda);

@@ -8,6 +8,7 @@
 // the top of src/enhance_vibration.cpp.
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -63,13 +64,15 @@ struct VibrationResult {
   Eigen::VectorXd ratio;                 ///< #V amplitude ratio of the result
   double constraint_residual_max = 0.0;  ///< max |B f - C| of the result
   double factor_seconds = 0.0;           ///< CHOLMOD numeric factorisations, summed
-  double analyze_seconds = 0.0;          ///< the one symbolic analysis
-  int factorizations = 0;                ///< numeric CHOLMOD factorisations
-  int cg_iterations = 0;                 ///< conjugate-gradient iterations on a stale factor
-  double cg_seconds = 0.0;               ///< time in those iterations
-  double solve_seconds = 0.0;            ///< whole optimisation
+  double analyze_seconds = 0.0;  ///< the AMD analysis, and any wait for the METIS one (which
+                                 ///< runs on a second thread during the first factorisation)
+  int factorizations = 0;        ///< numeric CHOLMOD factorisations
+  int cg_iterations = 0;         ///< conjugate-gradient iterations on a stale factor
+  double cg_seconds = 0.0;       ///< time in those iterations
+  double solve_seconds = 0.0;    ///< whole optimisation
   std::int64_t factor_nnz = 0;
-  double final_damping = 0.0;  ///< mu at the end, relative to the mean diagonal of J^T J
+  std::string factor_ordering;  ///< of the last factorisation: "amd" (the first) or "metis"
+  double final_damping = 0.0;   ///< mu at the end, relative to the mean diagonal of J^T J
 };
 
 /// Runs the optimisation. Throws InvalidInput on inconsistent sizes or lambda >= 0, SolverError if
