@@ -72,6 +72,25 @@ void subtract_transposed_product(const double* a, std::int64_t lda, std::int64_t
   dgemv_("T", &rows, &cols, &minus_one, a, &ld, y, &one, &plus_one, e, &one);
 }
 
+/// sum_i a[i] y[i] for i < m, in four interleaved partial sums (a fixed order).
+double dot(const double* __restrict a, const double* __restrict y, std::int64_t m) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  std::int64_t i = 0;
+  for (; i + 4 <= m; i += 4) {
+    s0 += a[i] * y[i];
+    s1 += a[i + 1] * y[i + 1];
+    s2 += a[i + 2] * y[i + 2];
+    s3 += a[i + 3] * y[i + 3];
+  }
+  for (; i < m; ++i) s0 += a[i] * y[i];
+  return (s0 + s1) + (s2 + s3);
+}
+
+/// y[0..m) -= a[0..m) * t.
+void subtract_multiple(const double* __restrict a, double t, std::int64_t m, double* __restrict y) {
+  for (std::int64_t i = 0; i < m; ++i) y[i] -= a[i] * t;
+}
+
 /// e := D^-1 e (or D^-T e if `transposed`) for the k x k lower triangle D at a (leading
 /// dimension lda); BLAS if `blas`, else a loop.
 void triangular_solve(const double* a, std::int64_t lda, std::int64_t k, double* e, bool transposed,
@@ -84,16 +103,14 @@ void triangular_solve(const double* a, std::int64_t lda, std::int64_t k, double*
   if (!transposed) {
     for (std::int64_t j = 0; j < k; ++j) {
       const double* col = a + j * lda;
-      const double ej = e[j] /= col[j];
-      for (std::int64_t i = j + 1; i < k; ++i) e[i] -= col[i] * ej;
+      e[j] /= col[j];
+      subtract_multiple(col + j + 1, e[j], k - j - 1, e + j + 1);
     }
     return;
   }
   for (std::int64_t j = k - 1; j >= 0; --j) {
     const double* col = a + j * lda;
-    double sum = 0.0;
-    for (std::int64_t i = j + 1; i < k; ++i) sum += col[i] * e[i];
-    e[j] = (e[j] - sum) / col[j];
+    e[j] = (e[j] - dot(col + j + 1, e + j + 1, k - j - 1)) / col[j];
   }
 }
 
