@@ -29,7 +29,8 @@ struct Workspace {
   std::vector<int> slot;
   std::vector<int> candidate;  // 1 if v may be placed in the ring being grown
   std::vector<Eigen::Vector3d> pending;
-  std::vector<char> face_seen;  // faces already listed for the ring being grown
+  std::vector<char> face_seen;                     // faces already listed for the ring being grown
+  std::vector<int> faces, candidates, placed_now;  // grow_ring's lists, kept to reuse their memory
   void ensure(std::size_t n, std::size_t n_faces) {
     if (slot.size() < n) {
       slot.assign(n, -1);
@@ -89,16 +90,18 @@ void collect_faces(const ChartMesh& m, const LocalChart& chart, std::size_t from
 /// vertex gets the mean of its unfoldings (identical on a planar mesh).
 void grow_ring(const ChartMesh& m, LocalChart& chart, Workspace& w) {
   const Eigen::MatrixXi& F = *m.F;
-  std::vector<int> faces;
+  std::vector<int>& faces = w.faces;
+  std::vector<int>& candidates = w.candidates;
+  std::vector<int>& placed_now = w.placed_now;
+  faces.clear();
+  candidates.clear();
   collect_faces(m, chart, 0, faces, w);
-  std::vector<int> candidates;
   for (int f : faces)
     for (int k = 0; k < 3; ++k)
       if (w.slot[F(f, k)] < 0 && !w.candidate[F(f, k)]) {
         w.candidate[F(f, k)] = 1;
         candidates.push_back(F(f, k));
       }
-  std::vector<int> placed_now;
   while (true) {
     placed_now.clear();
     for (int f : faces)

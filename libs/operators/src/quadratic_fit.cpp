@@ -1,6 +1,8 @@
 #include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "specquad/operators/derivative_stencils.hpp"
 
@@ -34,10 +36,15 @@ QuadraticFit fit_polynomial(const LocalChart& chart, int degree) {
   for (const auto& q : chart.uv) radius = std::max(radius, q.norm());
   if (!(radius > 0)) return fit;
   Eigen::MatrixXd A(n, p);
+  std::vector<double> pu(static_cast<std::size_t>(std::max(degree, 2)) + 1), pv(pu.size());
   for (Eigen::Index j = 0; j < n; ++j) {
-    const double u = chart.uv[j].x() / radius, v = chart.uv[j].y() / radius;
-    for (Eigen::Index k = 0; k < p; ++k)
-      A(j, k) = std::pow(u, terms[k].first) * std::pow(v, terms[k].second);
+    // Powers by repeated multiplication (std::pow was 6% of build-operators).
+    pu[0] = pv[0] = 1.0;
+    for (std::size_t e = 1; e < pu.size(); ++e) {
+      pu[e] = pu[e - 1] * (chart.uv[j].x() / radius);
+      pv[e] = pv[e - 1] * (chart.uv[j].y() / radius);
+    }
+    for (Eigen::Index k = 0; k < p; ++k) A(j, k) = pu[terms[k].first] * pv[terms[k].second];
   }
   const Eigen::HouseholderQR<Eigen::MatrixXd> qr(A);
   const Eigen::MatrixXd R = qr.matrixQR().topRows(p).triangularView<Eigen::Upper>();
