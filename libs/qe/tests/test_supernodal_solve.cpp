@@ -32,9 +32,10 @@ struct GridFactor {
     cholmod_l_start(&common);
     common.supernodal = CHOLMOD_SUPERNODAL;
     common.final_ll = 1;
-    cholmod_sparse a = view();
-    factor = cholmod_l_analyze(&a, &common);
-    cholmod_l_factorize(&a, factor, &common);
+    cholmod_sparse* a = lower_triangle();
+    factor = cholmod_l_analyze(a, &common);
+    cholmod_l_factorize(a, factor, &common);
+    cholmod_l_free_sparse(&a, &common);
     REQUIRE(common.status == CHOLMOD_OK);
     REQUIRE(factor->is_super);
   }
@@ -42,20 +43,25 @@ struct GridFactor {
     cholmod_l_free_factor(&factor, &common);
     cholmod_l_finish(&common);
   }
-  cholmod_sparse view() {
-    cholmod_sparse s{};
-    s.nrow = s.ncol = static_cast<std::size_t>(K.rows());
-    s.nzmax = static_cast<std::size_t>(K.nonZeros());
-    s.p = K.outerIndexPtr();
-    s.i = K.innerIndexPtr();
-    s.x = K.valuePtr();
-    s.stype = -1;  // the lower triangle (K is stored in full)
-    s.itype = CHOLMOD_LONG;
-    s.xtype = CHOLMOD_REAL;
-    s.dtype = CHOLMOD_DOUBLE;
-    s.sorted = 1;
-    s.packed = 1;
-    return s;
+  /// K's lower triangle as a CHOLMOD matrix (stype -1), built from triplets.
+  cholmod_sparse* lower_triangle() {
+    const auto n = static_cast<std::size_t>(K.rows());
+    cholmod_triplet* t = cholmod_l_allocate_triplet(n, n, static_cast<std::size_t>(K.nonZeros()),
+                                                    -1, CHOLMOD_REAL, &common);
+    auto* ti = static_cast<std::int64_t*>(t->i);
+    auto* tj = static_cast<std::int64_t*>(t->j);
+    auto* tx = static_cast<double*>(t->x);
+    for (Eigen::Index j = 0; j < K.outerSize(); ++j)
+      for (CscMatrix::InnerIterator it(K, j); it; ++it)
+        if (it.row() >= j) {
+          ti[t->nnz] = it.row();
+          tj[t->nnz] = j;
+          tx[t->nnz] = it.value();
+          ++t->nnz;
+        }
+    cholmod_sparse* a = cholmod_l_triplet_to_sparse(t, t->nnz, &common);
+    cholmod_l_free_triplet(&t, &common);
+    return a;
   }
 };
 
