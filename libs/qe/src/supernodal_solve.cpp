@@ -52,24 +52,15 @@ std::vector<std::int64_t> supernode_parents(const cholmod_factor& L) {
 // it for thousands of small blocks spent their time waiting on each other (beetle: 0.031 s a
 // solve against 0.025 s with the loop).
 
-/// e[0..m) -= A x for a column-major m x k block A (leading dimension lda).
+/// e -= A x (e and x of length m and k), or e -= A^T x if `transposed` (lengths k and m), for a
+/// column-major m x k block A with leading dimension lda.
 void subtract_product(const double* a, std::int64_t lda, std::int64_t m, std::int64_t k,
-                      const double* x, double* e) {
+                      bool transposed, const double* x, double* e) {
   if (m == 0 || k == 0) return;
   const int rows = static_cast<int>(m), cols = static_cast<int>(k), ld = static_cast<int>(lda);
   const int one = 1;
   const double minus_one = -1.0, plus_one = 1.0;
-  dgemv_("N", &rows, &cols, &minus_one, a, &ld, x, &one, &plus_one, e, &one);
-}
-
-/// e[0..k) -= A^T y for a column-major m x k block A.
-void subtract_transposed_product(const double* a, std::int64_t lda, std::int64_t m, std::int64_t k,
-                                 const double* y, double* e) {
-  if (m == 0 || k == 0) return;
-  const int rows = static_cast<int>(m), cols = static_cast<int>(k), ld = static_cast<int>(lda);
-  const int one = 1;
-  const double minus_one = -1.0, plus_one = 1.0;
-  dgemv_("T", &rows, &cols, &minus_one, a, &ld, y, &one, &plus_one, e, &one);
+  dgemv_(transposed ? "T" : "N", &rows, &cols, &minus_one, a, &ld, x, &one, &plus_one, e, &one);
 }
 
 /// sum_i a[i] y[i] for i < m, in four interleaved partial sums (a fixed order).
@@ -141,7 +132,7 @@ void forward(const cholmod_factor& L, const std::vector<std::int64_t>& list, dou
     const Supernode sn = supernode(L, s);
     gather(sn, x, top_buffer, owner, group, e.data());
     triangular_solve(sn.a, sn.nsrow, sn.nscol, e.data(), false, top_buffer == nullptr);
-    subtract_product(sn.a + sn.nscol, sn.nsrow, sn.nsrow - sn.nscol, sn.nscol, e.data(),
+    subtract_product(sn.a + sn.nscol, sn.nsrow, sn.nsrow - sn.nscol, sn.nscol, false, e.data(),
                      e.data() + sn.nscol);
     scatter(sn, e.data(), sn.nsrow, x, top_buffer, owner, group);
   }
@@ -154,8 +145,8 @@ void backward(const cholmod_factor& L, const std::vector<std::int64_t>& list, do
   for (auto it = list.rbegin(); it != list.rend(); ++it) {
     const Supernode sn = supernode(L, *it);
     gather(sn, x, nullptr, nullptr, 0, e.data());
-    subtract_transposed_product(sn.a + sn.nscol, sn.nsrow, sn.nsrow - sn.nscol, sn.nscol,
-                                e.data() + sn.nscol, e.data());
+    subtract_product(sn.a + sn.nscol, sn.nsrow, sn.nsrow - sn.nscol, sn.nscol, true,
+                     e.data() + sn.nscol, e.data());
     triangular_solve(sn.a, sn.nsrow, sn.nscol, e.data(), true, blas);
     scatter(sn, e.data(), sn.nscol, x, nullptr, nullptr, 0);
   }
