@@ -55,8 +55,9 @@ def case_square_n5_matches_analytic_qe():
     check_square_eigenvalue(5)
 
 
-@harness.expected_failure("shape error 1.44% > 1%: the quartic curve fits still miss d2f/dn2 by "
-                          "~1% at k h = 0.32 (docs/DESIGN.md, 'QE accuracy')")
+@harness.expected_failure("shape error 1.44% > 1%: the curve rows' fit error (d2f/dn2 2.6% rms) "
+                          "excites modes 3% from lambda; the fixes found cost the pipeline "
+                          "(docs/DESIGN.md, 'What holds n = 6 up')")
 def case_square_n6_matches_analytic_qe():
     check_square_eigenvalue(6)
 
@@ -177,54 +178,85 @@ def case_sphere_eigen_mode_finds_laplace_eigenvalue():
            f"eigenvalue {m['eigenvalue']} is not within 1% of {expected}")
 
 
-def refined_chain(lam, mu, tag):
-    out = harness.OUT / f"{tag}"
+def midpoint_subdivision(src, dst, levels):
+    """The triangle mesh `src` (OFF) with every triangle split `levels` times into four at its edge
+    midpoints, written to `dst`: the new triangles are similar to their parent, so h halves per
+    level while the mesh keeps its kind (angles, valences of the old vertices), and the input's
+    vertices come first, so states on different levels compare on them directly."""
+    tokens = src.read_text().split()
+    nv, nf = int(tokens[1]), int(tokens[2])
+    V = [tuple(float(x) for x in tokens[4 + 3 * i:7 + 3 * i]) for i in range(nv)]
+    at = 4 + 3 * nv
+    F = [tuple(int(x) for x in tokens[at + 4 * i + 1:at + 4 * i + 4]) for i in range(nf)]
+    for _ in range(levels):
+        mid = {}
+
+        def m(a, b):
+            key = (a, b) if a < b else (b, a)
+            if key not in mid:
+                mid[key] = len(V)
+                V.append(tuple(0.5 * (p + q) for p, q in zip(V[a], V[b])))
+            return mid[key]
+        G = []
+        for a, b, c in F:
+            ab, bc, ca = m(a, b), m(b, c), m(c, a)
+            G += [(a, ab, ca), (ab, b, bc), (ca, bc, c), (ab, bc, ca)]
+        F = G
+    dst.write_text(f"OFF\n{len(V)} {len(F)} 0\n" + "".join(f"{x!r} {y!r} {z!r}\n" for x, y, z in V)
+                   + "".join(f"3 {a} {b} {c}\n" for a, b, c in F))
+    return dst
+
+
+def refined_level(lam, level):
+    """prep (no refinement) -> ops -> qe -> msc on examples/square subdivided `level` times; returns
+    f and the number of critical points."""
+    out = harness.OUT / f"level{level}"
+    mesh = harness.example("square")
+    if level > 0:
+        out.mkdir(parents=True, exist_ok=True)
+        mesh = midpoint_subdivision(mesh, out / "square.off", level)
     prep, ops, qe, msc = (out / s for s in ("prep", "ops", "qe", "msc"))
-    run("prep-features", "--mesh", harness.example("square"), "--out", prep, "--lambda", lam,
-        "--refine-mu", mu)
+    run("prep-features", "--mesh", mesh, "--out", prep, "--lambda", lam, "--refine", "none")
     run("build-operators", "--in", prep, "--out", ops)
     run("solve-qe", "--in", ops, "--out", qe)
     run("extract-msc", "--in", qe, "--out", msc)
     m = metrics(msc)
-    return array(qe, "f"), m["n_minima"] + m["n_saddles"] + m["n_maxima"], metrics(prep)["n_vertices"]
+    return array(qe, "f"), m["n_minima"] + m["n_saddles"] + m["n_maxima"]
 
 
-def check_refinement(lam, check_shape):
-    """Off-eigenvalue lambda: the amplitude depends on the mesh, the normalised shape does not.
-    Refinement keeps the input's vertices first, so f is compared on them directly."""
-    f0, n0, v0 = refined_chain(lam, 0.25, "coarse")
-    # mu pi / sqrt(-lambda) = 0.0125 < the mesh's 0.017 edges: about every edge is split once.
-    f1, n1, v1 = refined_chain(lam, 0.08 * math.sqrt(-lam / 400.0), "fine")
-    expect(v1 > 2 * v0, f"refinement did not refine: {v0} -> {v1} vertices")
-    n_a = math.sqrt(sum(x * x for x in f0))
-    n_b = math.sqrt(sum(x * x for x in f1[:len(f0)]))
-    s = 1.0 if sum(x * y for x, y in zip(f0, f1)) >= 0 else -1.0
-    change = math.sqrt(sum((x / n_a - s * y / n_b) ** 2 for x, y in zip(f0, f1[:len(f0)])))
-    print(f"lambda {lam}: {v0} -> {v1} vertices, normalised shape change {change:.4f}, "
-          f"critical points {n0} -> {n1}, amplitude ratio {n_b / n_a:.3f}")
-    expect_equal(n1, n0, f"lambda {lam}: number of critical points under refinement")
-    if check_shape:
-        expect(change < 0.05, f"lambda {lam}: normalised shape changed by {change:.3f}")
+def normalised_shape_change(f, g):
+    """|| f/||f|| - s g/||g|| || over the first len(f) vertices (s = +-1, the closer sign)."""
+    g = g[:len(f)]
+    n_f, n_g = math.sqrt(sum(x * x for x in f)), math.sqrt(sum(x * x for x in g))
+    s = 1.0 if sum(x * y for x, y in zip(f, g)) >= 0 else -1.0
+    return math.sqrt(sum((x / n_f - s * y / n_g) ** 2 for x, y in zip(f, g)))
 
 
-@harness.expected_failure("the paper's Fig. 7 case: without vibration enhancement the QE at -200 "
-                          "has weak critical points, 115 -> 105 under refinement")
-def case_square_off_eigenvalue_critical_points_stable_m200():
-    check_refinement(-200.0, False)
+def check_refinement(lam):
+    """Off-eigenvalue lambda: the amplitude depends on the mesh, the normalised shape must not.
+    Three nested levels (examples/square, then split 1:4 once and twice: 16k, 64k, 254k vertices),
+    compared on the shipped mesh's vertices: the number of critical points stays the same and the
+    shape's change from level to level shrinks (bench/RESULTS.md has a fourth level)."""
+    (f0, n0), (f1, n1), (f2, n2) = (refined_level(lam, level) for level in range(3))
+    d01, d12 = normalised_shape_change(f0, f1), normalised_shape_change(f1[:len(f0)], f2)
+    print(f"lambda {lam}: critical points {n0} -> {n1} -> {n2}, normalised shape change "
+          f"{d01:.4f} -> {d12:.4f}")
+    expect_equal((n1, n2), (n0, n0), f"lambda {lam}: critical points on levels 1 and 2")
+    expect(d12 < 0.75 * d01, f"lambda {lam}: shape change {d01:.4f} -> {d12:.4f}, not converging")
 
 
-def case_square_off_eigenvalue_critical_points_stable_m400():
-    check_refinement(-400.0, False)
+@harness.expected_failure("the paper's Fig. 7 case: 1.3% from the double eigenvalue 20 pi^2 the QE "
+                          "without vibration enhancement has weak critical points, 117 -> 107")
+def case_square_off_eigenvalue_converges_under_refinement_m200():
+    check_refinement(-200.0)
 
 
-def case_square_off_eigenvalue_critical_points_stable_m1000():
-    check_refinement(-1000.0, False)
+def case_square_off_eigenvalue_converges_under_refinement_m400():
+    check_refinement(-400.0)
 
 
-@harness.expected_failure("normalised shape changes by 16% from 16k to 95k vertices (the boundary "
-                          "layer's share of f changes with the mesh); convergence not shown yet")
-def case_square_off_eigenvalue_shape_converges_m400():
-    check_refinement(-400.0, True)
+def case_square_off_eigenvalue_converges_under_refinement_m1000():
+    check_refinement(-1000.0)
 
 
 def case_long_factorisation_is_announced_unless_quiet():
