@@ -15,7 +15,13 @@
 
 namespace specquad {
 namespace {
-constexpr const char* kHugePageTunable = "glibc.malloc.hugetlb=1";
+// Huge pages, and a heap that keeps what it has for reuse: no trimming below 1 GiB, 64 MiB of
+// padding per heap extension, and blocks up to 32 MiB from the heap instead of a fresh mapping.
+// With huge pages every page handed back and touched again is 2 MiB zeroed anew by the kernel;
+// keeping them made the stages 5-20% faster (docs/DESIGN.md "Huge pages").
+constexpr const char* kHugePageTunable =
+    "glibc.malloc.hugetlb=1:glibc.malloc.trim_threshold=1073741824:"
+    "glibc.malloc.top_pad=67108864:glibc.malloc.mmap_threshold=33554432";
 bool g_quiet = false;
 bool g_verbose = false;
 

@@ -24,7 +24,8 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv);
 int run_reporting_errors(const std::string& program, const std::function<void()>& body);
 
 /// Restarts the program (execv of /proc/self/exe with the same argv) with
-/// GLIBC_TUNABLES=glibc.malloc.hugetlb=1, so that malloc asks for transparent huge pages; does
+/// GLIBC_TUNABLES=glibc.malloc.hugetlb=1 (plus settings that keep freed memory in the heap for
+/// reuse: see kHugePageTunable), so that malloc asks for transparent huge pages; does
 /// nothing (returns) if GLIBC_TUNABLES is already set, even empty (the way to opt out, e.g. under
 /// valgrind), or if the kernel's THP setting is not "madvise". With one_blas_thread the restarted
 /// program also gets OPENBLAS_NUM_THREADS=1 if it was unset (stages: the thread count they use
