@@ -84,7 +84,7 @@ LocalChart curve_fit_chart(const ChartMesh& mesh, int v, const VertexRole& role,
                            const StencilOptions& o, int max_rings) {
   LocalChart chart = local_chart(mesh, v, 2, role.scaling);
   while (static_cast<int>(chart.vertices.size()) < o.curve_fit_points && chart.rings < max_rings) {
-    LocalChart next = local_chart(mesh, v, chart.rings + 1, role.scaling);
+    LocalChart next = grown_chart(mesh, chart);
     if (!within_wave_radius(chart, next, role.wave_number, o)) break;
     chart = std::move(next);
   }
@@ -124,7 +124,7 @@ VertexStencil fit_vertex(const ChartMesh& mesh, int v, const VertexRole& role,
     while (!(fit.condition <= o.max_condition) && rings < max_rings) {
       ++rings;
       out.enlarged = true;
-      out.chart = local_chart(mesh, v, rings, role.scaling);
+      out.chart = grown_chart(mesh, out.chart);  // out.chart has rings - 1 whole rings
       fit = fit_polynomial(out.chart, degree);
     }
   }
@@ -189,7 +189,9 @@ DerivativeStencils derivative_stencils(const Eigen::MatrixXd& V, const Eigen::Ma
                                        const std::vector<VertexRole>& roles,
                                        const StencilOptions& o) {
   const int n = static_cast<int>(V.rows());
-  const ChartMesh mesh{&V, &F, &fans};
+  const RowPositions row_V = V;
+  const RowFaces row_F = F;
+  const ChartMesh mesh{&row_V, &row_F, &fans};
   std::vector<VertexStencil> rows(static_cast<std::size_t>(n));
   std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
   // Vertices are independent: fit them in parallel; results do not depend on the thread count.

@@ -67,7 +67,7 @@ void place_one_ring(const ChartMesh& m, int v, const VertexFan& fan, LocalChart&
 
 /// Position of z in the chart, given the chart positions of x and y where (x, y, z) is a face in
 /// winding order: the triangle's true shape, placed counter-clockwise on the edge x->y.
-Eigen::Vector2d unfold(const Eigen::MatrixXd& V, int x, int y, int z, const Eigen::Vector2d& px,
+Eigen::Vector2d unfold(const RowPositions& V, int x, int y, int z, const Eigen::Vector2d& px,
                        const Eigen::Vector2d& py) {
   const Eigen::Vector3d X = V.row(x), Y = V.row(y), Z = V.row(z);
   const Eigen::Vector3d e = Y - X, d = Z - X;
@@ -89,7 +89,7 @@ void collect_faces(const ChartMesh& m, const LocalChart& chart, std::size_t from
 /// Adds one ring of vertices to the chart by unfolding faces with two placed vertices; each new
 /// vertex gets the mean of its unfoldings (identical on a planar mesh).
 void grow_ring(const ChartMesh& m, LocalChart& chart, Workspace& w) {
-  const Eigen::MatrixXi& F = *m.F;
+  const RowFaces& F = *m.F;
   std::vector<int>& faces = w.faces;
   std::vector<int>& candidates = w.candidates;
   std::vector<int>& placed_now = w.placed_now;
@@ -152,6 +152,18 @@ LocalChart local_chart(const ChartMesh& m, int v, int rings, AngleScaling scalin
   for (int r = 2; r <= chart.rings; ++r) grow_ring(m, chart, w);
   for (int u : chart.vertices) w.slot[u] = -1;
   return chart;
+}
+
+LocalChart grown_chart(const ChartMesh& m, const LocalChart& chart) {
+  Workspace& w =
+      workspace(static_cast<std::size_t>(m.V->rows()), static_cast<std::size_t>(m.F->rows()));
+  LocalChart out = chart;
+  for (std::size_t i = 0; i < out.vertices.size(); ++i)
+    w.slot[out.vertices[i]] = static_cast<int>(i);
+  ++out.rings;
+  grow_ring(m, out, w);
+  for (int u : out.vertices) w.slot[u] = -1;
+  return out;
 }
 
 }  // namespace specquad::operators

@@ -3,6 +3,7 @@
 #include <Eigen/SVD>
 
 #include "specquad/operators/build_operators.hpp"
+#include "specquad/operators/local_chart.hpp"
 #include "specquad/testing/planar_grid.hpp"
 
 using namespace specquad;
@@ -204,4 +205,24 @@ TEST_CASE("a wave-number-scaled radius limits the curve vertices' neighbourhoods
   const Eigen::VectorXd f = 0.5 * g.V.col(0).array().square();
   const Eigen::VectorXd laplacian = s.Duu * f + s.Dvv * f;
   CHECK((laplacian.array() - 1.0).abs().maxCoeff() < 1e-9);
+}
+
+TEST_CASE("a chart grown by one ring is the chart built with one more ring") {
+  const auto g = test::planar_grid(10, 0.22);
+  const auto fans = operators::vertex_fans(g.V, g.F);
+  const operators::RowPositions V = g.V;
+  const operators::RowFaces F = g.F;
+  const operators::ChartMesh mesh{&V, &F, &fans};
+  for (int v : {0, 5, 27, 55, 60}) {  // a corner, boundary vertices and interior ones
+    for (int rings = 1; rings <= 3; ++rings) {
+      const auto scaling = operators::AngleScaling::None;
+      const operators::LocalChart grown =
+          operators::grown_chart(mesh, operators::local_chart(mesh, v, rings, scaling));
+      const operators::LocalChart built = operators::local_chart(mesh, v, rings + 1, scaling);
+      CHECK(grown.rings == built.rings);
+      CHECK(grown.vertices == built.vertices);
+      REQUIRE(grown.uv.size() == built.uv.size());
+      for (std::size_t i = 0; i < grown.uv.size(); ++i) CHECK(grown.uv[i] == built.uv[i]);
+    }
+  }
 }

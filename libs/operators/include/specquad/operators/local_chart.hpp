@@ -42,15 +42,25 @@ struct LocalChart {
   int index_of(int v) const;
 };
 
-/// Face adjacency a chart needs: for each vertex, its incident faces.
+/// Vertex positions and faces one row per vertex or face, contiguous: building a chart reads a
+/// face's three corners and their positions together (in Eigen's default column-major layout
+/// each is three cache lines apart).
+using RowPositions = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
+using RowFaces = Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor>;
+
+/// What a chart needs: positions, faces and, for each vertex, its fan (incident faces, ring).
 struct ChartMesh {
-  const Eigen::MatrixXd* V = nullptr;
-  const Eigen::MatrixXi* F = nullptr;
+  const RowPositions* V = nullptr;
+  const RowFaces* F = nullptr;
   const std::vector<VertexFan>* fans = nullptr;
 };
 
 /// The chart of vertex v with `rings` rings (>= 1). Vertices of outer rings that no triangle
 /// unfolding reaches are left out.
 LocalChart local_chart(const ChartMesh& mesh, int v, int rings, AngleScaling scaling);
+
+/// `chart` (as local_chart made it) with one more ring: the same as local_chart with rings + 1,
+/// without building the inner rings again.
+LocalChart grown_chart(const ChartMesh& mesh, const LocalChart& chart);
 
 }  // namespace specquad::operators
