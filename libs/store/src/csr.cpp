@@ -27,16 +27,32 @@ void check_vector(const NpyArray& a, const std::string& label, const std::string
 }  // namespace
 
 std::array<NpyArray, 3> csr_arrays(const SparseMatrix& m) {
-  SparseMatrix c = m;
-  c.makeCompressed();
-  if (c.cols() > std::numeric_limits<std::int32_t>::max())
-    throw InvalidInput("sparse matrix has " + std::to_string(c.cols()) +
+  if (!m.isCompressed()) {
+    SparseMatrix c = m;
+    c.makeCompressed();
+    return csr_arrays(c);
+  }
+  if (m.cols() > std::numeric_limits<std::int32_t>::max())
+    throw InvalidInput("sparse matrix has " + std::to_string(m.cols()) +
                        " columns, more than int32 indices can address");
-  const std::int64_t rows = c.rows();
-  const std::int64_t nnz = c.nonZeros();
-  std::vector<std::int64_t> indptr(c.outerIndexPtr(), c.outerIndexPtr() + rows + 1);
-  std::vector<std::int32_t> indices(static_cast<std::size_t>(nnz));
-  std::vector<double> data(static_cast<std::size_t>(nnz));
+  const std::int64_t rows = m.rows();
+  const std::int64_t nnz = m.nonZeros();
+  // The three arrays are filled in place (no intermediate copies: build-operators writes seven
+  // matrices of up to 1.5M entries at 120k vertices).
+  std::array<NpyArray, 3> out;
+  out[0].dtype = DType::Int64;
+  out[0].shape = {rows + 1};
+  out[0].data.resize(static_cast<std::size_t>(rows + 1) * sizeof(std::int64_t));
+  out[1].dtype = DType::Int32;
+  out[1].shape = {nnz};
+  out[1].data.resize(static_cast<std::size_t>(nnz) * sizeof(std::int32_t));
+  out[2].dtype = DType::Float64;
+  out[2].shape = {nnz};
+  out[2].data.resize(static_cast<std::size_t>(nnz) * sizeof(double));
+  auto* indptr = reinterpret_cast<std::int64_t*>(out[0].data.data());
+  auto* indices = reinterpret_cast<std::int32_t*>(out[1].data.data());
+  auto* data = reinterpret_cast<double*>(out[2].data.data());
+  std::copy(m.outerIndexPtr(), m.outerIndexPtr() + rows + 1, indptr);
   std::vector<std::int64_t> order;
   for (std::int64_t r = 0; r < rows; ++r) {
     // Eigen keeps inner indices sorted, but sort anyway: SciPy's has_sorted_indices contract.
@@ -44,14 +60,14 @@ std::array<NpyArray, 3> csr_arrays(const SparseMatrix& m) {
     order.resize(static_cast<std::size_t>(end - begin));
     std::iota(order.begin(), order.end(), begin);
     std::sort(order.begin(), order.end(), [&](std::int64_t a, std::int64_t b) {
-      return c.innerIndexPtr()[a] < c.innerIndexPtr()[b];
+      return m.innerIndexPtr()[a] < m.innerIndexPtr()[b];
     });
     for (std::int64_t k = begin; k < end; ++k) {
-      indices[k] = static_cast<std::int32_t>(c.innerIndexPtr()[order[k - begin]]);
-      data[k] = c.valuePtr()[order[k - begin]];
+      indices[k] = static_cast<std::int32_t>(m.innerIndexPtr()[order[k - begin]]);
+      data[k] = m.valuePtr()[order[k - begin]];
     }
   }
-  return {vector_to_npy(indptr), vector_to_npy(indices), vector_to_npy(data)};
+  return out;
 }
 
 SparseMatrix csr_from_arrays(const NpyArray& indptr, const NpyArray& indices, const NpyArray& data,

@@ -230,7 +230,7 @@ std::int64_t NpyArray::size() const {
   return n;
 }
 
-std::vector<std::uint8_t> serialise_npy(const NpyArray& a) {
+std::vector<std::uint8_t> npy_header(const NpyArray& a) {
   const std::uint64_t expected = byte_count(a.shape, dtype_size(a.dtype), "array");
   if (expected != a.data.size())
     throw InvalidInput("array of shape " + shape_literal(a.shape) + " needs " +
@@ -249,7 +249,7 @@ std::vector<std::uint8_t> serialise_npy(const NpyArray& a) {
   dict.append(header_len - dict.size() - 1, ' ');
   dict += '\n';
 
-  std::vector<std::uint8_t> out(total + a.data.size());
+  std::vector<std::uint8_t> out(total);
   std::memcpy(out.data(), kMagic, kMagicSize);
   const bool v1 = prefix == kMagicSize + 4;
   out[kMagicSize] = v1 ? 1 : 2;
@@ -257,7 +257,12 @@ std::vector<std::uint8_t> serialise_npy(const NpyArray& a) {
   for (std::size_t i = 0; i < prefix - kMagicSize - 2; ++i)
     out[kMagicSize + 2 + i] = static_cast<std::uint8_t>((header_len >> (8 * i)) & 0xff);
   std::memcpy(out.data() + prefix, dict.data(), dict.size());
-  if (!a.data.empty()) std::memcpy(out.data() + total, a.data.data(), a.data.size());
+  return out;
+}
+
+std::vector<std::uint8_t> serialise_npy(const NpyArray& a) {
+  std::vector<std::uint8_t> out = npy_header(a);
+  out.insert(out.end(), a.data.begin(), a.data.end());
   return out;
 }
 

@@ -43,6 +43,15 @@ std::string sha256_bytes(const void* data, std::size_t size) {
   return finish_hex(ctx.get());
 }
 
+std::string sha256_bytes(const void* first, std::size_t first_size, const void* second,
+                         std::size_t second_size) {
+  DigestContext ctx = new_sha256_context();
+  if (EVP_DigestUpdate(ctx.get(), first, first_size) != 1 ||
+      EVP_DigestUpdate(ctx.get(), second, second_size) != 1)
+    throw std::runtime_error("OpenSSL: SHA-256 failed");
+  return finish_hex(ctx.get());
+}
+
 std::string sha256_file(const std::filesystem::path& file) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))

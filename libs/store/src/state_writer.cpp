@@ -87,10 +87,12 @@ void check_replaceable(const fs::path& out_dir) {
                        ": exists and is not a state (no manifest.json); refusing to replace it");
 }
 
-void write_bytes(const fs::path& file, const void* data, std::size_t size) {
+void write_bytes(const fs::path& file, const void* data, std::size_t size,
+                 const void* more = nullptr, std::size_t more_size = 0) {
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
   if (!out) throw IoError(file.string() + ": cannot open for writing");
   out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
+  if (more_size) out.write(static_cast<const char*>(more), static_cast<std::streamsize>(more_size));
   out.close();
   if (!out) throw IoError(file.string() + ": write failed");
 }
@@ -211,15 +213,16 @@ void StateWriter::add_input_state(const std::string& name, const StateReader& st
 void StateWriter::write_array(const std::string& name, const NpyArray& a) {
   const std::string file = name + ".npy";
   check_new_output(name, file);
-  const std::vector<std::uint8_t> bytes = serialise_npy(a);
-  write_bytes(temp_dir_ / file, bytes.data(), bytes.size());
+  // Header and data straight from the array: no serialised copy of the data.
+  const std::vector<std::uint8_t> header = npy_header(a);
+  write_bytes(temp_dir_ / file, header.data(), header.size(), a.data.data(), a.data.size());
   Json entry;
   entry["name"] = name;
   entry["file"] = file;
   entry["format"] = "npy";
   entry["dtype"] = dtype_name(a.dtype);
   entry["shape"] = a.shape;
-  entry["sha256"] = sha256_bytes(bytes.data(), bytes.size());
+  entry["sha256"] = sha256_bytes(header.data(), header.size(), a.data.data(), a.data.size());
   record_output(std::move(entry));
   maybe_fault(name);
 }

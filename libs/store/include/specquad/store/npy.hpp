@@ -83,6 +83,9 @@ NpyArray parse_npy(const std::vector<std::uint8_t>& bytes, const std::string& la
 NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& label);
 /// Serialises `a` to .npy bytes.
 std::vector<std::uint8_t> serialise_npy(const NpyArray& a);
+/// The .npy header of `a` (magic, version, length, dict, padding): serialise_npy(a) is this
+/// followed by a.data. Throws InvalidInput if a.data does not match shape and dtype.
+std::vector<std::uint8_t> npy_header(const NpyArray& a);
 
 /// An array from raw elements in C order.
 template <class T>
