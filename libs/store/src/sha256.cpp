@@ -37,10 +37,7 @@ std::string finish_hex(EVP_MD_CTX* ctx) {
 }  // namespace
 
 std::string sha256_bytes(const void* data, std::size_t size) {
-  DigestContext ctx = new_sha256_context();
-  if (EVP_DigestUpdate(ctx.get(), data, size) != 1)
-    throw std::runtime_error("OpenSSL: SHA-256 failed");
-  return finish_hex(ctx.get());
+  return sha256_bytes(data, size, nullptr, 0);
 }
 
 std::string sha256_bytes(const void* first, std::size_t first_size, const void* second,
