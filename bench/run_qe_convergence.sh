@@ -50,7 +50,9 @@ done
 /usr/bin/python3 - $root $levels "$lambdas" <<'PY'
 import json, math, sys
 sys.path.insert(0, "bench")
+sys.path.insert(0, "tests/cases")
 from square_qe import analytic_shape_error, npy
+from test_qe import normalised_shape_change
 root = sys.argv[1]
 def nodes(d):
     m = json.load(open(d + "/msc/manifest.json"))["metrics"]
@@ -70,10 +72,7 @@ for lam in sys.argv[3].split():
             cell = f"{100 * err:.2f}% ({c:.3f})"
         change = "-"
         if prev is not None:  # refinement keeps earlier vertices first: compare on them
-            m = len(prev)
-            na = math.sqrt(sum(x * x for x in prev)); nb = math.sqrt(sum(x * x for x in f[:m]))
-            s = 1 if sum(x * y for x, y in zip(prev, f)) >= 0 else -1
-            change = f"{math.sqrt(sum((x / na - s * y / nb) ** 2 for x, y in zip(prev, f[:m]))):.4f}"
+            change = f"{normalised_shape_change(prev, f):.4f}"
         print(f"| {float(lam):.1f} | {level} | {len(f)} | {cell} | {change} | {nodes(d)} |")
         prev = f
 PY
