@@ -52,6 +52,8 @@ RESAMPLE ?= 1
 UNTANGLE ?= 1
 # subdivide: DOUBLETS=0 keeps the layout's interior valence-2 vertices (two quads sharing two edges)
 DOUBLETS ?= 1
+# subdivide: a layout cell alone in more than PILLOW_ANGLE degrees at a corner gets its corner pillowed (360: never)
+PILLOW_ANGLE ?= 180
 # render: the model's up axis (z for CAD parts, y for most scans) and the view (auto or AZ,EL)
 RENDER_UP ?= z
 RENDER_VIEW ?= auto
@@ -73,7 +75,7 @@ PARAM_ARGS := $(if $(filter 0 no false,$(RELAX)),--no-relax)
 RENDER_ARGS := --up $(RENDER_UP) --view $(RENDER_VIEW)
 QUAD_ARGS := --resample $(RESAMPLE) $(if $(filter-out 0,$(SUBDIV)),--levels $(SUBDIV)) \
   $(if $(filter 0 no false,$(UNTANGLE)),--no-untangle) \
-  $(if $(filter 0 no false,$(DOUBLETS)),--no-doublet-removal)
+  $(if $(filter 0 no false,$(DOUBLETS)),--no-doublet-removal) --pillow-angle $(PILLOW_ANGLE)
 
 .PHONY: help
 help:
@@ -82,5 +84,5 @@ help:
 	@echo "  LAMBDA=$(LAMBDA)  QUADS=$(QUADS)  DENSITY=$(DENSITY)  FEATURES=$(FEATURES)"
 	@echo "  FEATURE_ANGLE=$(FEATURE_ANGLE)  CORNER_ANGLE=$(CORNER_ANGLE)  MIN_FRAGMENT=$(MIN_FRAGMENT)  MIN_FEATURE_QUADS=$(MIN_FEATURE_QUADS)  CORNER_WINDOW=$(CORNER_WINDOW)  MIN_FEATURE_SEPARATION=$(MIN_FEATURE_SEPARATION)"
 	@echo "  STENCIL_CONDITION=$(STENCIL_CONDITION)  DEPENDENCE_TOL=$(DEPENDENCE_TOL)  CURVE_FIT_RADIUS=$(CURVE_FIT_RADIUS)  SOLVER=$(SOLVER)  QE_MODE=$(QE_MODE)  PERSISTENCE=$(PERSISTENCE)"
-	@echo "  REFINE=$(REFINE)  REFINE_MU=$(REFINE_MU)  REPAIR=$(REPAIR)  VIB_ITERS=$(VIB_ITERS)  VIB_OMEGA=$(VIB_OMEGA)  VIB_XI=$(VIB_XI)  VIB_STEP_TOL=$(VIB_STEP_TOL)  RELAX=$(RELAX)  SUBDIV=$(SUBDIV)  RESAMPLE=$(RESAMPLE)  UNTANGLE=$(UNTANGLE)  DOUBLETS=$(DOUBLETS)  RENDER_UP=$(RENDER_UP)  RENDER_VIEW=$(RENDER_VIEW)"
+	@echo "  REFINE=$(REFINE)  REFINE_MU=$(REFINE_MU)  REPAIR=$(REPAIR)  VIB_ITERS=$(VIB_ITERS)  VIB_OMEGA=$(VIB_OMEGA)  VIB_XI=$(VIB_XI)  VIB_STEP_TOL=$(VIB_STEP_TOL)  RELAX=$(RELAX)  SUBDIV=$(SUBDIV)  RESAMPLE=$(RESAMPLE)  UNTANGLE=$(UNTANGLE)  DOUBLETS=$(DOUBLETS)  PILLOW_ANGLE=$(PILLOW_ANGLE)  RENDER_UP=$(RENDER_UP)  RENDER_VIEW=$(RENDER_VIEW)"
 	@echo "Targets: all (default), $(STATE)/<stage> for stage in $(STAGES), test, build, deps, clean"

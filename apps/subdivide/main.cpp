@@ -2,6 +2,8 @@
 // input's coordinates. See PIPELINE.md ("Stages") and docs/DESIGN.md ("subdivide").
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include <CLI/CLI.hpp>
 
@@ -11,6 +13,7 @@
 #include "specquad/core/stage_main.hpp"
 #include "specquad/quadmesh/quad_export.hpp"
 #include "specquad/subdivide/catmull_clark.hpp"
+#include "specquad/subdivide/reflex_corners.hpp"
 #include "specquad/subdivide/remove_doublets.hpp"
 #include "specquad/subdivide/resample_layout.hpp"
 #include "specquad/subdivide/untangle.hpp"
@@ -25,6 +28,7 @@ struct Options {
   int levels = 0;               ///< Catmull-Clark levels
   bool untangle = true;         ///< repair inverted / badly shaped quads locally
   bool doublet_removal = true;  ///< dissolve interior valence-2 vertices of the layout
+  double pillow_angle = 180.0;  ///< degrees; a cell alone in a wider sector at a corner is pillowed
 };
 
 param::CellParameterisation read_parameterisation(const store::StateReader& s) {
@@ -82,6 +86,19 @@ subdivide::DoubletRemoval remove_layout_doublets(const Options& o, int n, quadme
   return r;
 }
 
+/// The cells alone in a sector wider than `degrees` at a corner (reflex_corners.hpp), logged.
+std::vector<int> reflex_cells(const param::LayoutContext& ctx, double degrees) {
+  std::vector<int> cells;
+  for (const subdivide::ReflexCorner& r :
+       subdivide::reflex_corner_cells(ctx, degrees * std::numbers::pi / 180)) {
+    log_info("subdivide: cell " + std::to_string(r.cell) + " fills " +
+             std::to_string(static_cast<int>(std::lround(r.angle * 180 / std::numbers::pi))) +
+             " degrees at corner vertex " + std::to_string(r.vertex) + ": pillowed");
+    cells.push_back(r.cell);
+  }
+  return cells;
+}
+
 void write_outputs(const quadmesh::QuadMesh& m, store::StateWriter& state) {
   quadmesh::write_quad_arrays(m, state);
   state.write_file("quad_obj", "quad.obj", quadmesh::quad_obj(m), "obj");
@@ -105,8 +122,9 @@ void run(const Options& o, const std::string& command) {
       store::npy_to_matrix<double>(param_state.read_array("node_position"));
   timer.start("resample");
   const int n = o.resample > 0 ? o.resample : 1;
+  const std::vector<int> pillowed = reflex_cells(ctx, o.pillow_angle);
   subdivide::SurfacePoints points;
-  quadmesh::QuadMesh m = subdivide::resample_layout(ctx, p, nodes, n, &points);
+  quadmesh::QuadMesh m = subdivide::resample_layout(ctx, p, nodes, n, &points, pillowed);
   timer.start("doublets");
   const subdivide::DoubletRemoval doublets = remove_layout_doublets(o, n, m, points);
   double projection_move = 0.0;
@@ -129,7 +147,8 @@ void run(const Options& o, const std::string& command) {
                            store::Json{{"resample", n},
                                        {"levels", o.levels},
                                        {"untangle", o.untangle},
-                                       {"doublet_removal", o.doublet_removal}});
+                                       {"doublet_removal", o.doublet_removal},
+                                       {"pillow_angle", o.pillow_angle}});
   state.add_input_state("param", param_state);
   write_outputs(m, state);
   if (o.levels == 0) {
@@ -145,6 +164,7 @@ void run(const Options& o, const std::string& command) {
   mt["worst_sample_miss"] = points.worst_miss;
   mt["n_samples_interpolated"] = points.n_interpolated;
   mt["max_projection_move"] = projection_move;
+  mt["n_corners_pillowed"] = pillowed.size();
   mt["n_doublets_removed"] = doublets.n_removed;
   mt["n_doublets_kept"] = doublets.n_kept;
   mt["untangle_moves"] = untangled.n_moves;
@@ -189,6 +209,12 @@ int main(int argc, char** argv) {
                "Before Catmull-Clark and untangling, dissolve every interior vertex of valence 2 "
                "that is not on a curve nor a corner (its two quads become one), repeatedly; only "
                "on the layout itself (--resample 1) (default on)");
+  app.add_option("--pillow-angle", o.pillow_angle,
+                 "Where one layout cell alone fills more than this many degrees of the surface "
+                 "between two curves at a corner, pillow its corner quad (an inner quad joined to "
+                 "its four sides by four quads), so that two quads share the corner; 360: never")
+      ->capture_default_str()
+      ->check(cli::closed(90.0, 360.0, "degrees"));
   add_common_options(app);
   return stage_main(app, argc, argv, [&] { run(o, command_line(argc, argv)); });
 }

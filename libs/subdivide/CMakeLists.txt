@@ -4,7 +4,8 @@ add_library(specquad_subdivide
   src/resample_layout.cpp
   src/catmull_clark.cpp
   src/untangle.cpp
-  src/remove_doublets.cpp)
+  src/remove_doublets.cpp
+  src/reflex_corners.cpp)
 target_include_directories(specquad_subdivide PUBLIC include)
 target_link_libraries(specquad_subdivide PUBLIC specquad_param specquad_spatial specquad_quadmesh specquad_core
   Eigen3::Eigen)

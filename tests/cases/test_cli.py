@@ -47,7 +47,7 @@ OPTIONS = {
     "subdivide": {
         "--in": None, "--out": None, "--resample": "quads along each cell side",
         "--levels": "Catmull-Clark levels", "--untangle": None, "--no-untangle": None,
-        "--doublet-removal": None, "--no-doublet-removal": None,
+        "--doublet-removal": None, "--no-doublet-removal": None, "--pillow-angle": "degrees",
     },
     "mesh-report": {"--in": None, "--mesh": None, "--prep": None, "--out": None},
     "render": {

@@ -171,6 +171,7 @@ def case_rockerarm_runs_through_with_defaults():
     run("mesh-report", "--in", cc / "quad", "--out", cc / "report.json", "--quiet")
     expect_equal(metrics_report(cc)["n_nonmanifold_edges"], 0, "rockerarm CC1: non-manifold edges")
     check_doublets(out, r, "rockerarm")
+    check_pillowed_corners(out, r, "rockerarm")
 
 
 def metrics_report(out):
@@ -207,6 +208,26 @@ def check_doublets(out, r, model):
     fine = out / "r2"
     run("subdivide", "--in", out / "param", "--out", fine, "--resample", "2")
     expect_equal(metrics(fine)["n_doublets_removed"], 0, f"{model}: removed with --resample 2")
+
+
+def check_pillowed_corners(out, r, model):
+    """Where one layout cell alone fills more than 180 degrees between two curves at a corner, its
+    quad there cannot help being inverted: rockerarm has such corners (two creases meeting at a
+    small angle, seen from the far side). By default subdivide pillows those quads (four quads
+    more each) and no quad is inverted; with --pillow-angle 360 they are left and some are."""
+    pillowed = metrics(out / "quad")["n_corners_pillowed"]
+    off = out / "unpillowed"
+    run("subdivide", "--in", out / "param", "--out", off / "quad", "--pillow-angle", "360")
+    run("mesh-report", "--in", off / "quad", "--out", off / "report.json", "--quiet")
+    before = metrics_report(off)
+    print(f"{model}: {pillowed} corners pillowed; quads {before['n_quads']} -> {r['n_quads']}, "
+          f"inverted {before['n_inverted_quads']} -> {r['n_inverted_quads']}, min scaled Jacobian "
+          f"{before['min_scaled_jacobian']:.3f} -> {r['min_scaled_jacobian']:.3f}")
+    expect(pillowed >= 1, f"{model}: n_corners_pillowed {pillowed}")
+    expect_equal(metrics(off / "quad")["n_corners_pillowed"], 0, "pillowed with --pillow-angle 360")
+    expect_equal(r["n_quads"], before["n_quads"] + 4 * pillowed, f"{model}: four quads per pillow")
+    expect(before["n_inverted_quads"] > 0, f"{model}: no inverted quad to repair")
+    expect_equal(r["n_inverted_quads"], 0, f"{model}: inverted quads with the pillows")
 
 
 def case_elephant_local_persistence():

@@ -138,6 +138,25 @@ void add_nodes(Builder& b, const Eigen::MatrixXd& node_position) {
   }
 }
 
+/// The corner quad of cell c at its corner 0, (0,0)-(1/n,1/n) in the cell's square, pillowed:
+/// four vertices sampled inside it (a fraction `kPillowInset` of its side in from each corner)
+/// make an inner quad, joined to each side of the original by one quad. Replaces the quad at
+/// `slot` by the inner one and appends the four others to `more`, all counter-clockwise.
+constexpr double kPillowInset = 0.3;
+void pillow_corner_quad(Builder& b, int c, std::array<int, 4>& slot,
+                        std::vector<std::array<int, 4>>& more) {
+  const std::array<int, 4> outer = slot;
+  const double h = 1.0 / b.n, in = kPillowInset * h;
+  const std::array<Eigen::Vector2d, 4> uv{Eigen::Vector2d(in, in), Eigen::Vector2d(h - in, in),
+                                          Eigen::Vector2d(h - in, h - in),
+                                          Eigen::Vector2d(in, h - in)};
+  std::array<int, 4> inner{};
+  for (int k = 0; k < 4; ++k) inner[k] = b.sample(c, uv[k], -1);
+  slot = inner;
+  for (int k = 0; k < 4; ++k)
+    more.push_back({outer[k], outer[(k + 1) % 4], inner[(k + 1) % 4], inner[k]});
+}
+
 void add_curve_edges(const Builder& b, const std::vector<std::array<int, 3>>& edges,
                      quadmesh::QuadMesh& m) {
   m.curve_edges.resize(static_cast<Eigen::Index>(edges.size()), 2);
@@ -155,7 +174,7 @@ void add_curve_edges(const Builder& b, const std::vector<std::array<int, 3>>& ed
 quadmesh::QuadMesh resample_layout(const param::LayoutContext& ctx,
                                    const param::CellParameterisation& param,
                                    const Eigen::MatrixXd& node_position, int n,
-                                   SurfacePoints* points) {
+                                   SurfacePoints* points, const std::vector<int>& pillow_cells) {
   if (n < 1) throw InvalidInput("subdivide: --resample must be at least 1");
   Builder b{ctx, param::ParamLocator(ctx.bs, ctx.patches, param), n, {}, {}, {}, {}, 0, 0.0, {}, {},
             0};
@@ -169,6 +188,9 @@ quadmesh::QuadMesh resample_layout(const param::LayoutContext& ctx,
     for (int c = 0; c < n_cells; ++c)
       if (ctx.patches.cells[c].valid == (pass == 0)) order.push_back(c);
   quads.resize(static_cast<std::size_t>(n_cells) * n * n);
+  std::vector<char> pillow(static_cast<std::size_t>(n_cells), 0);
+  for (int c : pillow_cells) pillow.at(c) = 1;
+  std::vector<std::array<int, 4>> pillow_quads;  // appended after the grid quads, by cell
   for (int c : order) {
     std::vector<int> grid((n + 1) * (n + 1));
     for (int j = 0; j <= n; ++j)
@@ -178,6 +200,8 @@ quadmesh::QuadMesh resample_layout(const param::LayoutContext& ctx,
         quads[(static_cast<std::size_t>(c) * n + j) * n + i] = {
             grid[j * (n + 1) + i], grid[j * (n + 1) + i + 1], grid[(j + 1) * (n + 1) + i + 1],
             grid[(j + 1) * (n + 1) + i]};
+    if (pillow[c])
+      pillow_corner_quad(b, c, quads[static_cast<std::size_t>(c) * n * n], pillow_quads);
     for (int k = 0; k < 4; ++k) {
       const int a = ctx.cell_arcs(c, k);
       const param::SideNeighbour nb = ctx.patches.cells[c].neighbour[k];
@@ -188,6 +212,7 @@ quadmesh::QuadMesh resample_layout(const param::LayoutContext& ctx,
             {b.side_vertex(c, k, i), b.side_vertex(c, k, i + 1), ctx.arc_curve[a]});
     }
   }
+  quads.insert(quads.end(), pillow_quads.begin(), pillow_quads.end());
   quadmesh::QuadMesh m;
   m.V.resize(static_cast<Eigen::Index>(b.position.size()), 3);
   for (std::size_t v = 0; v < b.position.size(); ++v) m.V.row(v) = b.position[v].transpose();

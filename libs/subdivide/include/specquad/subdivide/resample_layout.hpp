@@ -21,11 +21,15 @@ struct SurfacePoints {
 
 /// Samples the parameterisation. `node_position` (#nodes x 3, normalised) are param-relax's
 /// relaxed nodes. The mesh is returned in normalised coordinates with its curve edges, curve
-/// ids, kinds and corners; `points` says where each vertex lies.
+/// ids, kinds and corners; `points` says where each vertex lies. Quad c * n * n + j * n + i is
+/// grid square (i, j) of cell c. For every cell in `pillow_cells` (reflex_corners.hpp) the grid
+/// quad at its corner 0 is pillowed: it becomes an inner quad, sampled inside it, joined to its
+/// four sides by four more quads, which are appended after the grid quads.
 quadmesh::QuadMesh resample_layout(const param::LayoutContext& ctx,
                                    const param::CellParameterisation& param,
                                    const Eigen::MatrixXd& node_position, int n,
-                                   SurfacePoints* points = nullptr);
+                                   SurfacePoints* points = nullptr,
+                                   const std::vector<int>& pillow_cells = {});
 
 /// Maps a mesh from normalised to input coordinates with a 4x4 homogeneous matrix.
 void to_input_coordinates(const Eigen::Matrix4d& to_input, quadmesh::QuadMesh& mesh);
