@@ -9,6 +9,11 @@
 namespace specquad::subdivide {
 namespace {
 
+/// Pattern-search distances, in mean edge lengths at the vertex: around an inverted quad, and
+/// around quads that are only below the threshold (shorter, so that the surface chords move less).
+const std::vector<double> kInvertedRadii{0.5, 0.25, 0.125, 0.0625};
+const std::vector<double> kLowQualityRadii{0.25, 0.125, 0.0625};
+
 struct Incidence {
   std::vector<std::vector<std::pair<int, int>>> quads;  ///< per vertex: (quad, corner k)
 };
@@ -151,12 +156,13 @@ UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m, d
           const Local l = around(m, inc, v);
           if (l.better_than(best_local)) best_local = l, best = p;
         }
-      // Still inverted around v: a small pattern search in the plane of its quads.
-      if (best_local.inverted > 0) {
+      // Still inverted or below the threshold around v: a small pattern search in the plane of
+      // its quads, over shorter distances when nothing is inverted.
+      if (best_local.inverted > 0 || best_local.worst < threshold) {
         const Eigen::Vector3d n = average_normal(m, inc, v);
         const Eigen::Vector3d t1 = any_perpendicular(n), t2 = n.cross(t1);
         const double h = mean_edge_length(m, inc, v);
-        for (double r : {0.5, 0.25, 0.125})
+        for (double r : best_local.inverted > 0 ? kInvertedRadii : kLowQualityRadii)
           for (int k = 0; k < 8; ++k) {
             const double a = k * 0.785398163397448;
             const Eigen::Vector3d p =

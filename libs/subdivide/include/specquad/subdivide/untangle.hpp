@@ -2,7 +2,8 @@
 // A last, local repair of the final mesh: vertices of inverted or badly shaped quads move towards
 // the point that makes each of their quads a parallelogram, projected back onto the input surface
 // (curve vertices onto their curve, corners fixed), or towards the average of its neighbours, or
-// (while a quad around it is inverted) by a small pattern search in the plane of its quads; a
+// (while a quad around it is inverted or below the threshold) by a small pattern search in the
+// plane of its quads; a
 // move is kept only if it improves the quads around the vertex: fewer inverted ones, or as many
 // and a better worst scaled Jacobian.
 
