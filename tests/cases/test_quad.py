@@ -226,6 +226,11 @@ def check_pillowed_corners(out, r, model):
     expect(pillowed >= 1, f"{model}: n_corners_pillowed {pillowed}")
     expect_equal(metrics(off / "quad")["n_corners_pillowed"], 0, "pillowed with --pillow-angle 360")
     expect_equal(r["n_quads"], before["n_quads"] + 4 * pillowed, f"{model}: four quads per pillow")
+    # Four vertices and eight edges too, so the Euler characteristic stays; the curves are kept.
+    expect_equal(r["n_vertices"], before["n_vertices"] + 4 * pillowed, f"{model}: vertices")
+    expect_equal(r["n_nonmanifold_edges"], 0, f"{model}: non-manifold edges with the pillows")
+    expect_equal(metrics(out / "quad")["n_curve_edges"], metrics(off / "quad")["n_curve_edges"],
+                 f"{model}: curve edges with the pillows")
     expect(before["n_inverted_quads"] > 0, f"{model}: no inverted quad to repair")
     expect_equal(r["n_inverted_quads"], 0, f"{model}: inverted quads with the pillows")
 
