@@ -13,6 +13,8 @@ namespace {
 /// around quads that are only below the threshold (shorter, so that the surface chords move less).
 const std::vector<double> kInvertedRadii{0.5, 0.25, 0.125, 0.0625};
 const std::vector<double> kLowQualityRadii{0.25, 0.125, 0.0625};
+/// The second pass treats quads below the threshold plus this, keeping to the input surface.
+constexpr double kSecondPassMargin = 0.1;
 
 struct Incidence {
   std::vector<std::vector<std::pair<int, int>>> quads;  ///< per vertex: (quad, corner k)
@@ -91,6 +93,23 @@ double mean_edge_length(const quadmesh::QuadMesh& m, const Incidence& inc, int v
   return sum / static_cast<double>(2 * inc.quads[v].size());
 }
 
+/// How far v's quads stray from the input surface: the largest distance to it from their
+/// centres and from the midpoints of their edges at v.
+double surface_gap(const ProjectionTarget& t, const quadmesh::QuadMesh& m, const Incidence& inc,
+                   int v) {
+  double gap = 0.0;
+  const Eigen::Vector3d x = m.V.row(v);
+  for (const auto& [q, k] : inc.quads[v]) {
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (int j = 0; j < 4; ++j) centre += m.V.row(m.Q(q, j)).transpose() / 4.0;
+    const Eigen::Vector3d a = m.V.row(m.Q(q, (k + 1) % 4)), b = m.V.row(m.Q(q, (k + 3) % 4));
+    for (const Eigen::Vector3d& p :
+         {centre, Eigen::Vector3d((x + a) / 2), Eigen::Vector3d((x + b) / 2)})
+      gap = std::max(gap, t.surface->closest(p).distance);
+  }
+  return gap;
+}
+
 /// The projection of p for vertex v (onto its curve or the surface).
 Eigen::Vector3d project(const ProjectionTarget& t, const quadmesh::QuadMesh& m, int v,
                         const Eigen::Vector3d& p) {
@@ -118,6 +137,79 @@ double scaled_jacobian(const quadmesh::QuadMesh& m, int q) {
   return worst;
 }
 
+namespace {
+
+/// Where untangling may move vertex v: the best of the parallelogram point, the neighbours'
+/// average (full and half steps) and, while a quad around v is inverted or below `threshold`, a
+/// small pattern search in the plane of its quads (shorter when nothing is inverted). With
+/// `keep_to_surface`, a move that makes no quad around v less inverted must not take them further
+/// from the input surface than they were (or than 1% of their edges). Leaves v where it was.
+Eigen::Vector3d best_move(const ProjectionTarget& target, quadmesh::QuadMesh& m,
+                          const Incidence& inc, int v, double threshold, bool keep_to_surface) {
+  const Eigen::Vector3d old = m.V.row(v);
+  Eigen::Vector3d best = old;
+  Local best_local = around(m, inc, v);
+  const int inverted_before = best_local.inverted;
+  const double gap_allowed =
+      keep_to_surface ? std::max(surface_gap(target, m, inc, v), 0.01 * mean_edge_length(m, inc, v))
+                      : 0.0;
+  auto consider = [&](const Eigen::Vector3d& p) {
+    m.V.row(v) = p.transpose();
+    const Local l = around(m, inc, v);
+    if (!l.better_than(best_local)) return;
+    if (keep_to_surface && l.inverted >= inverted_before &&
+        surface_gap(target, m, inc, v) > gap_allowed)
+      return;
+    best_local = l, best = p;
+  };
+  for (const Eigen::Vector3d& goal :
+       {parallelogram_target(m, inc, v), neighbour_average(m, inc, v)})
+    for (double step = 1.0; step > 0.1; step *= 0.5)
+      consider(project(target, m, v, old + step * (goal - old)));
+  if (best_local.inverted > 0 || best_local.worst < threshold) {
+    const Eigen::Vector3d n = average_normal(m, inc, v);
+    const Eigen::Vector3d t1 = any_perpendicular(n), t2 = n.cross(t1);
+    // Normal and edge length where the goals' last step left v (as before the two passes).
+    const double h = mean_edge_length(m, inc, v);
+    for (double r : best_local.inverted > 0 ? kInvertedRadii : kLowQualityRadii)
+      for (int k = 0; k < 8; ++k) {
+        const double a = k * 0.785398163397448;
+        consider(project(target, m, v, old + r * h * (std::cos(a) * t1 + std::sin(a) * t2)));
+      }
+  }
+  m.V.row(v) = old.transpose();
+  return best;
+}
+
+/// Up to `max_sweeps` sweeps of best_move over the free vertices of quads below `threshold`, in
+/// vertex order, each vertex moved at once. Returns the moves made; counts sweeps in `sweeps`.
+int sweep(const ProjectionTarget& target, quadmesh::QuadMesh& m, const Incidence& inc,
+          const std::vector<char>& fixed, double threshold, int max_sweeps, bool keep_to_surface,
+          int& sweeps) {
+  int moves = 0;
+  for (int i = 0; i < max_sweeps; ++i, ++sweeps) {
+    std::vector<int> candidates;
+    for (Eigen::Index q = 0; q < m.Q.rows(); ++q)
+      if (scaled_jacobian(m, static_cast<int>(q)) < threshold)
+        for (int k = 0; k < 4; ++k)
+          if (!fixed[m.Q(q, k)]) candidates.push_back(m.Q(q, k));
+    std::sort(candidates.begin(), candidates.end());
+    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+    int moved = 0;
+    for (int v : candidates) {
+      const Eigen::Vector3d old = m.V.row(v);
+      const Eigen::Vector3d p = best_move(target, m, inc, v, threshold, keep_to_surface);
+      m.V.row(v) = p.transpose();
+      moved += p != old;
+    }
+    moves += moved;
+    if (moved == 0) break;
+  }
+  return moves;
+}
+
+}  // namespace
+
 UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m, double threshold,
                         int max_sweeps) {
   const Incidence inc = incidence(m);
@@ -133,51 +225,11 @@ UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m, d
     }
   };
   stats(r.min_before, r.n_inverted_before);
-  for (r.iterations = 0; r.iterations < max_sweeps; ++r.iterations) {
-    std::vector<int> candidates;
-    for (Eigen::Index q = 0; q < m.Q.rows(); ++q)
-      if (scaled_jacobian(m, static_cast<int>(q)) < threshold)
-        for (int k = 0; k < 4; ++k)
-          if (!fixed[m.Q(q, k)]) candidates.push_back(m.Q(q, k));
-    std::sort(candidates.begin(), candidates.end());
-    candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-    int moved = 0;
-    for (int v : candidates) {
-      const Eigen::Vector3d old = m.V.row(v);
-      // Two goals (the parallelogram point, the neighbours' average), a full step and half
-      // steps towards each; the best improvement wins.
-      Eigen::Vector3d best = old;
-      Local best_local = around(m, inc, v);
-      for (const Eigen::Vector3d& goal :
-           {parallelogram_target(m, inc, v), neighbour_average(m, inc, v)})
-        for (double step = 1.0; step > 0.1; step *= 0.5) {
-          const Eigen::Vector3d p = project(target, m, v, old + step * (goal - old));
-          m.V.row(v) = p.transpose();
-          const Local l = around(m, inc, v);
-          if (l.better_than(best_local)) best_local = l, best = p;
-        }
-      // Still inverted or below the threshold around v: a small pattern search in the plane of
-      // its quads, over shorter distances when nothing is inverted.
-      if (best_local.inverted > 0 || best_local.worst < threshold) {
-        const Eigen::Vector3d n = average_normal(m, inc, v);
-        const Eigen::Vector3d t1 = any_perpendicular(n), t2 = n.cross(t1);
-        const double h = mean_edge_length(m, inc, v);
-        for (double r : best_local.inverted > 0 ? kInvertedRadii : kLowQualityRadii)
-          for (int k = 0; k < 8; ++k) {
-            const double a = k * 0.785398163397448;
-            const Eigen::Vector3d p =
-                project(target, m, v, old + r * h * (std::cos(a) * t1 + std::sin(a) * t2));
-            m.V.row(v) = p.transpose();
-            const Local l = around(m, inc, v);
-            if (l.better_than(best_local)) best_local = l, best = p;
-          }
-      }
-      m.V.row(v) = best.transpose();
-      moved += best != old;
-    }
-    r.n_moves += moved;
-    if (moved == 0) break;
-  }
+  // First the quads below the threshold, freely; then those below threshold + 0.1, without
+  // taking quads further from the input surface.
+  r.n_moves = sweep(target, m, inc, fixed, threshold, max_sweeps, false, r.iterations);
+  r.n_moves +=
+      sweep(target, m, inc, fixed, threshold + kSecondPassMargin, max_sweeps, true, r.iterations);
   stats(r.min_after, r.n_inverted_after);
   return r;
 }

@@ -91,3 +91,49 @@ TEST_CASE("untangle repairs a folded quad on a plane and leaves good quads alone
   CHECK(none.n_moves == 0);
   CHECK(same.V == good.V);
 }
+
+namespace {
+
+/// A roof: two planes meeting at the ridge x = 1.5, z = -|x - 1.5| / 2, triangulated coarsely.
+spatial::TriangleQuery roof() {
+  Eigen::MatrixXd V(6, 3);
+  V << -2, -2, -1.75, 1.5, -2, 0, 5, -2, -1.75, -2, 5, -1.75, 1.5, 5, 0, 5, 5, -1.75;
+  Eigen::MatrixXi F(4, 3);
+  F << 0, 1, 4, 0, 4, 3, 1, 2, 5, 1, 5, 4;
+  return spatial::TriangleQuery(V, F);
+}
+
+/// The largest distance from a quad's centre to the surface.
+double worst_centre_gap(const quadmesh::QuadMesh& m, const spatial::TriangleQuery& surface) {
+  double gap = 0.0;
+  for (Eigen::Index q = 0; q < m.Q.rows(); ++q) {
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 4; ++k) c += m.V.row(m.Q(q, k)).transpose() / 4.0;
+    gap = std::max(gap, surface.closest(c).distance);
+  }
+  return gap;
+}
+
+}  // namespace
+
+TEST_CASE("untangle's second pass improves poor quads without leaving the surface", "[subdivide]") {
+  const spatial::TriangleQuery surface = roof();
+  const subdivide::ProjectionTarget t{&surface, Eigen::MatrixXi(0, 2), Eigen::VectorXi(0)};
+  quadmesh::QuadMesh m = grid(3);
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v) m.V(v, 2) = -std::abs(m.V(v, 0) - 1.5) / 2;
+  m.vertex_curve.setConstant(-1);  // no curves to slide along: every vertex but the corners moves
+  m.V.row(5) << 1.41, 1.46,
+      -0.045;  // interior vertex (1, 1) moved towards (2, 2): poor, not inverted
+  double before = 1.0;
+  for (Eigen::Index q = 0; q < m.Q.rows(); ++q)
+    before = std::min(before, subdivide::scaled_jacobian(m, static_cast<int>(q)));
+  INFO("worst scaled Jacobian before " << before);
+  REQUIRE(before > 0.3);  // so only the second pass (below 0.4) acts
+  REQUIRE(before < 0.4);
+  const double gap_before = worst_centre_gap(m, surface);
+  const subdivide::UntangleResult r = subdivide::untangle(t, m);
+  CHECK(r.n_moves > 0);
+  CHECK(r.min_after > before);
+  CHECK(r.n_inverted_after == 0);
+  CHECK(worst_centre_gap(m, surface) <= std::max(gap_before, 0.01) + 1e-12);
+}

@@ -26,7 +26,10 @@ struct UntangleResult {
 };
 
 /// Sweeps (at most `max_sweeps`) over the vertices of quads whose scaled Jacobian is below
-/// `threshold`. `m` is in the coordinates of the projection target.
+/// `threshold`; then as many over those of quads below `threshold` + 0.1, where a move that
+/// makes no quad less inverted must not take the vertex's quads (their centres and the midpoints
+/// of its edges) further from the input surface than they were, or than 1% of their edges. `m`
+/// is in the coordinates of the projection target.
 UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m,
                         double threshold = 0.3, int max_sweeps = 20);
 
