@@ -203,7 +203,8 @@ int main(int argc, char** argv) {
   app.add_flag("--untangle,!--no-untangle", o.untangle,
                "Move vertices of quads with scaled Jacobian below 0.3 towards the parallelogram "
                "point, projected back onto the input (curve vertices along their curve, corners "
-               "fixed), keeping a move only if the worst quad around the vertex improves "
+               "fixed), keeping a move only if the worst quad around the vertex improves; then "
+               "those of quads below 0.4, without taking quads further from the input surface "
                "(default on)");
   app.add_flag("--doublet-removal,!--no-doublet-removal", o.doublet_removal,
                "Before Catmull-Clark and untangling, dissolve every interior vertex of valence 2 "
