@@ -210,27 +210,45 @@ int sweep(const ProjectionTarget& target, quadmesh::QuadMesh& m, const Incidence
 
 }  // namespace
 
+/// Scaled Jacobian statistics of the whole mesh: the worst, and how many quads are inverted.
+void mesh_quality(const quadmesh::QuadMesh& m, double& worst, int& inverted) {
+  worst = 1.0, inverted = 0;
+  for (Eigen::Index q = 0; q < m.Q.rows(); ++q) {
+    const double s = scaled_jacobian(m, static_cast<int>(q));
+    worst = std::min(worst, s);
+    inverted += s <= 0;
+  }
+}
+
 UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m, double threshold,
                         int max_sweeps) {
   const Incidence inc = incidence(m);
   std::vector<char> fixed(m.V.rows(), 0);
   for (int c : m.corners) fixed[c] = 1;
   UntangleResult r;
-  auto stats = [&](double& worst, int& inverted) {
-    worst = 1.0, inverted = 0;
-    for (Eigen::Index q = 0; q < m.Q.rows(); ++q) {
-      const double s = scaled_jacobian(m, static_cast<int>(q));
-      worst = std::min(worst, s);
-      inverted += s <= 0;
-    }
-  };
-  stats(r.min_before, r.n_inverted_before);
-  // First the quads below the threshold, freely; then those below threshold + 0.1, without
-  // taking quads further from the input surface.
+  mesh_quality(m, r.min_before, r.n_inverted_before);
+  const double lift = threshold + kSecondPassMargin;
+  // Kept to the surface first: the quads below the threshold, restrained, then freely (what the
+  // restraint left), then those below `lift`, restrained.
+  quadmesh::QuadMesh kept = m;
+  int kept_sweeps = 0;
+  int kept_moves = sweep(target, kept, inc, fixed, threshold, max_sweeps, true, kept_sweeps);
+  kept_moves += sweep(target, kept, inc, fixed, threshold, max_sweeps, false, kept_sweeps);
+  kept_moves += sweep(target, kept, inc, fixed, lift, max_sweeps, true, kept_sweeps);
+  // Freely first: the quads below the threshold, then those below `lift`, restrained.
   r.n_moves = sweep(target, m, inc, fixed, threshold, max_sweeps, false, r.iterations);
-  r.n_moves +=
-      sweep(target, m, inc, fixed, threshold + kSecondPassMargin, max_sweeps, true, r.iterations);
-  stats(r.min_after, r.n_inverted_after);
+  r.n_moves += sweep(target, m, inc, fixed, lift, max_sweeps, true, r.iterations);
+  double worst_kept = 1.0, worst_free = 1.0;
+  int inverted_kept = 0, inverted_free = 0;
+  mesh_quality(kept, worst_kept, inverted_kept);
+  mesh_quality(m, worst_free, inverted_free);
+  // The first keeps the quads closer to the input; it wins unless it leaves more inverted.
+  if (inverted_kept <= inverted_free) {
+    m.V = kept.V;
+    r.n_moves = kept_moves;
+    r.iterations = kept_sweeps;
+  }
+  mesh_quality(m, r.min_after, r.n_inverted_after);
   return r;
 }
 

@@ -25,11 +25,13 @@ struct UntangleResult {
   int n_inverted_after = 0;
 };
 
-/// Sweeps (at most `max_sweeps`) over the vertices of quads whose scaled Jacobian is below
-/// `threshold`; then as many over those of quads below `threshold` + 0.1, where a move that
-/// makes no quad less inverted must not take the vertex's quads (their centres and the midpoints
-/// of its edges) further from the input surface than they were, or than 1% of their edges. `m`
-/// is in the coordinates of the projection target.
+/// Sweeps (at most `max_sweeps` each) over the vertices of quads whose scaled Jacobian is below
+/// `threshold`, then over those of quads below `threshold` + 0.1. A restrained sweep keeps a move
+/// that makes no quad less inverted only if it takes the vertex's quads (their centres and the
+/// midpoints of its edges) no further from the input surface than they were, or than 1% of
+/// their edges. Two orders are run from the same start: restrained, free, restrained at + 0.1;
+/// and free, restrained at + 0.1. The first is kept unless it leaves more quads inverted. `m` is
+/// in the coordinates of the projection target.
 UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m,
                         double threshold = 0.3, int max_sweeps = 20);
 
