@@ -13,6 +13,8 @@ namespace {
 /// around quads that are only below the threshold (shorter, so that the surface chords move less).
 const std::vector<double> kInvertedRadii{0.5, 0.25, 0.125, 0.0625};
 const std::vector<double> kLowQualityRadii{0.25, 0.125, 0.0625};
+/// How much worse the restrained order's worst quad may be before the free order is kept.
+constexpr double kWorstTolerance = 0.01;
 /// The second pass treats quads below the threshold plus this, keeping to the input surface.
 constexpr double kSecondPassMargin = 0.1;
 
@@ -242,8 +244,10 @@ UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m, d
   int inverted_kept = 0, inverted_free = 0;
   mesh_quality(kept, worst_kept, inverted_kept);
   mesh_quality(m, worst_free, inverted_free);
-  // The first keeps the quads closer to the input; it wins unless it leaves more inverted.
-  if (inverted_kept <= inverted_free) {
+  // The first keeps the quads closer to the input; it wins unless it leaves more inverted, or
+  // its worst quad is clearly worse.
+  if (inverted_kept < inverted_free ||
+      (inverted_kept == inverted_free && worst_kept >= worst_free - kWorstTolerance)) {
     m.V = kept.V;
     r.n_moves = kept_moves;
     r.iterations = kept_sweeps;

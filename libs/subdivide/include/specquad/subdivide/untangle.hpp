@@ -30,7 +30,8 @@ struct UntangleResult {
 /// that makes no quad less inverted only if it takes the vertex's quads (their centres and the
 /// midpoints of its edges) no further from the input surface than they were, or than 1% of
 /// their edges. Two orders are run from the same start: restrained, free, restrained at + 0.1;
-/// and free, restrained at + 0.1. The first is kept unless it leaves more quads inverted. `m` is
+/// and free, restrained at + 0.1. The first is kept unless it leaves more quads inverted
+/// or its worst scaled Jacobian is lower by more than 0.01. `m` is
 /// in the coordinates of the projection target.
 UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m,
                         double threshold = 0.3, int max_sweeps = 20);
