@@ -7,7 +7,7 @@ one r_B = B g - C. The error e = f - g is linear in them, so it splits into the 
   interior: min ||(L - lambda I) e + r_L||^2 s.t. B e = 0,
   rows of kind k: min ||(L - lambda I) e||^2 s.t. B e = -(r_B on the rows of kind k, 0 elsewhere).
 Prints the shape error (relative L2 after the best scalar fit, as tests/cases/test_qe.py) of g
-plus each part, and the residuals. Needs numpy and scipy (Debian's /usr/bin/python3).
+plus each part, and the residuals; then the rows' parts by distance from the nearest corner. Needs numpy and scipy (Debian's /usr/bin/python3).
 
   build/bin/prep-features --mesh examples/square/square.off --out /tmp/s/prep --lambda -355.30575843921689
   build/bin/build-operators --in /tmp/s/prep --out /tmp/s/ops
@@ -64,6 +64,15 @@ def main(root, n):
               f"max {np.abs(r_B[on]).max():.2e}; driven part alone: {100 * shape(g + e)[0]:.2f}%")
     e = part(np.zeros(len(f)), -r_B)
     print(f"  all constraint rows together: {100 * shape(g + e)[0]:.2f}%")
+    # The same by where the rows are: distance of each row's vertex to the nearest corner.
+    vertex = np.load(f"{ops}/constraint_vertex.npy")
+    to_corner = np.linalg.norm(np.abs(V[vertex, :2]) - 1.0, axis=1)
+    for lo, hi in [(0, 1e-9), (1e-9, 0.05), (0.05, 0.15), (0.15, 0.3), (0.3, np.inf)]:
+        on = (to_corner >= lo) & (to_corner < hi)
+        if on.any():
+            e = part(np.zeros(len(f)), -np.where(on, r_B, 0.0))
+            print(f"rows {lo:g}-{hi:g} from a corner ({on.sum()}): driven part alone: "
+                  f"{100 * shape(g + e)[0]:.2f}%")
 
 
 if __name__ == "__main__":

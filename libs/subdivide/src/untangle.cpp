@@ -171,7 +171,8 @@ Eigen::Vector3d best_move(const ProjectionTarget& target, quadmesh::QuadMesh& m,
   if (best_local.inverted > 0 || best_local.worst < threshold) {
     const Eigen::Vector3d n = average_normal(m, inc, v);
     const Eigen::Vector3d t1 = any_perpendicular(n), t2 = n.cross(t1);
-    // Normal and edge length where the goals' last step left v (as before the two passes).
+    // Normal and edge length are taken where the goals' last step left v, not where it started
+    // (the search's scale has always been measured there; the unit tests depend on it).
     const double h = mean_edge_length(m, inc, v);
     for (double r : best_local.inverted > 0 ? kInvertedRadii : kLowQualityRadii)
       for (int k = 0; k < 8; ++k) {
@@ -210,8 +211,6 @@ int sweep(const ProjectionTarget& target, quadmesh::QuadMesh& m, const Incidence
   return moves;
 }
 
-}  // namespace
-
 /// Scaled Jacobian statistics of the whole mesh: the worst, and how many quads are inverted.
 void mesh_quality(const quadmesh::QuadMesh& m, double& worst, int& inverted) {
   worst = 1.0, inverted = 0;
@@ -221,6 +220,8 @@ void mesh_quality(const quadmesh::QuadMesh& m, double& worst, int& inverted) {
     inverted += s <= 0;
   }
 }
+
+}  // namespace
 
 UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m, double threshold,
                         int max_sweeps) {
