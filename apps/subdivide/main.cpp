@@ -13,10 +13,10 @@
 #include "specquad/core/stage_main.hpp"
 #include "specquad/quadmesh/quad_export.hpp"
 #include "specquad/subdivide/catmull_clark.hpp"
+#include "specquad/subdivide/refine_and_untangle.hpp"
 #include "specquad/subdivide/reflex_corners.hpp"
 #include "specquad/subdivide/remove_doublets.hpp"
 #include "specquad/subdivide/resample_layout.hpp"
-#include "specquad/subdivide/untangle.hpp"
 
 using namespace specquad;
 
@@ -129,17 +129,18 @@ void run(const Options& o, const std::string& command) {
   const subdivide::DoubletRemoval doublets = remove_layout_doublets(o, n, m, points);
   double projection_move = 0.0;
   subdivide::UntangleResult untangled;
+  bool untangled_between = false;
   {
     const spatial::TriangleQuery surface(ctx.V, ctx.F);
     const subdivide::ProjectionTarget target = projection_target(ctx, surface);
-    timer.start("catmull-clark and projection");
+    timer.start("catmull-clark, projection and untangling");
     if (points.n_interpolated > 0) projection_move = subdivide::project_onto_input(target, m);
-    for (int level = 0; level < o.levels; ++level) {
-      m = subdivide::catmull_clark(m);
-      projection_move = std::max(projection_move, subdivide::project_onto_input(target, m));
-    }
-    timer.start("untangle");
-    untangled = subdivide::untangle(target, m, 0.3, o.untangle ? 20 : 0);
+    subdivide::RefinedMesh refined =
+        subdivide::refine_and_untangle(target, m, o.levels, o.untangle ? 20 : 0);
+    m = std::move(refined.mesh);
+    projection_move = std::max(projection_move, refined.projection_move);
+    untangled = refined.untangled;
+    untangled_between = refined.untangled_between;
   }
   subdivide::to_input_coordinates(ctx.to_input, m);
 
@@ -172,6 +173,8 @@ void run(const Options& o, const std::string& command) {
   mt["min_scaled_jacobian"] = untangled.min_after;
   mt["n_inverted_before_untangle"] = untangled.n_inverted_before;
   mt["n_inverted"] = untangled.n_inverted_after;
+  mt["n_patches_optimised"] = untangled.n_patches;
+  mt["untangled_between_levels"] = untangled_between;
   state.timer().stop();
   log_info("subdivide: " + std::to_string(m.Q.rows()) + " quads, " + std::to_string(m.V.rows()) +
            " vertices, " + std::to_string(m.curve_edges.rows()) + " curve edges");

@@ -17,6 +17,10 @@ const std::vector<double> kLowQualityRadii{0.25, 0.125, 0.0625};
 constexpr double kWorstTolerance = 0.01;
 /// The second pass treats quads below the threshold plus this, keeping to the input surface.
 constexpr double kSecondPassMargin = 0.1;
+/// optimise_patch's soft minimum: exp(-t (s - min)) weighs a quad 0.05 above the worst by 1/20.
+constexpr double kSoftMinimumSharpness = 60.0;
+/// optimise_patch gives up after this many trial positions per patch.
+constexpr int kPatchEvaluations = 20000;
 
 struct Incidence {
   std::vector<std::vector<std::pair<int, int>>> quads;  ///< per vertex: (quad, corner k)
@@ -211,17 +215,130 @@ int sweep(const ProjectionTarget& target, quadmesh::QuadMesh& m, const Incidence
   return moves;
 }
 
-/// Scaled Jacobian statistics of the whole mesh: the worst, and how many quads are inverted.
-void mesh_quality(const quadmesh::QuadMesh& m, double& worst, int& inverted) {
-  worst = 1.0, inverted = 0;
+/// A smooth stand-in for the worst of `s` (which must not be empty): the soft minimum
+/// min - log(sum exp(-t (s_i - min))) / t, which also rewards raising the quads next to the worst.
+double soft_minimum(const std::vector<double>& s, double t = kSoftMinimumSharpness) {
+  const double lo = *std::min_element(s.begin(), s.end());
+  double sum = 0.0;
+  for (double x : s) sum += std::exp(-t * (x - lo));
+  return lo - std::log(sum) / t;
+}
+
+/// The patch around a quad that optimise_patch moves: the vertices (not fixed ones) of the quads
+/// sharing a vertex with it, and every quad around those.
+struct Patch {
+  std::vector<int> vertices;
+  std::vector<int> quads;
+};
+
+Patch patch_around(const quadmesh::QuadMesh& m, const Incidence& inc,
+                   const std::vector<char>& fixed, int q0) {
+  Patch p;
+  for (int k = 0; k < 4; ++k)
+    for (const auto& [q, j] : inc.quads[m.Q(q0, k)])
+      for (int i = 0; i < 4; ++i)
+        if (!fixed[m.Q(q, i)]) p.vertices.push_back(m.Q(q, i));
+  std::sort(p.vertices.begin(), p.vertices.end());
+  p.vertices.erase(std::unique(p.vertices.begin(), p.vertices.end()), p.vertices.end());
+  for (int v : p.vertices)
+    for (const auto& [q, j] : inc.quads[v]) p.quads.push_back(q);
+  std::sort(p.quads.begin(), p.quads.end());
+  p.quads.erase(std::unique(p.quads.begin(), p.quads.end()), p.quads.end());
+  return p;
+}
+
+/// The scaled Jacobians of the patch's quads.
+std::vector<double> patch_quality(const quadmesh::QuadMesh& m, const Patch& p) {
+  std::vector<double> s;
+  s.reserve(p.quads.size());
+  for (int q : p.quads) s.push_back(scaled_jacobian(m, q));
+  return s;
+}
+
+/// Moves the vertices of the patch around quad q0 together: a pattern search, vertex by vertex
+/// in the plane of its quads (projected back onto the input), on the soft minimum of the
+/// patch's scaled Jacobians, with steps from half the patch's mean edge length down to 1/64 of
+/// it. One-vertex moves judge each vertex by its own worst quad and stall where two vertices must
+/// move at once (a cell squeezed into a triangle at a corner); the soft minimum lets a move that
+/// raises the worst quad's neighbours pave the way. The result is kept only if the patch's worst
+/// quad is better and no more of its quads are inverted; returns whether it was.
+bool optimise_patch(const ProjectionTarget& target, quadmesh::QuadMesh& m, const Incidence& inc,
+                    const std::vector<char>& fixed, int q0) {
+  const Patch p = patch_around(m, inc, fixed, q0);
+  if (p.vertices.empty()) return false;
+  std::vector<Eigen::Vector3d> start;
+  for (int v : p.vertices) start.emplace_back(m.V.row(v));
+  const std::vector<double> before = patch_quality(m, p);
+  double h = 0.0;
+  for (int v : p.vertices) h += mean_edge_length(m, inc, v);
+  h /= static_cast<double>(p.vertices.size());
+  double value = soft_minimum(before);
+  int evaluations = 0;
+  for (double r = 0.5; r >= 1.0 / 64.0 && evaluations < kPatchEvaluations;) {
+    bool improved = false;
+    for (int v : p.vertices) {
+      const Eigen::Vector3d old = m.V.row(v), n = average_normal(m, inc, v);
+      const Eigen::Vector3d t1 = any_perpendicular(n), t2 = n.cross(t1);
+      Eigen::Vector3d best = old;
+      for (int k = 0; k < 8; ++k, ++evaluations) {
+        const double a = k * 0.785398163397448;
+        m.V.row(v) =
+            project(target, m, v, old + r * h * (std::cos(a) * t1 + std::sin(a) * t2)).transpose();
+        const double x = soft_minimum(patch_quality(m, p));
+        if (x > value + 1e-12) value = x, best = m.V.row(v).transpose();
+      }
+      m.V.row(v) = best.transpose();
+      improved |= best != old;
+    }
+    if (!improved) r *= 0.5;
+  }
+  const std::vector<double> after = patch_quality(m, p);
+  const auto inverted = [](const std::vector<double>& s) {
+    return std::count_if(s.begin(), s.end(), [](double x) { return x <= 0; });
+  };
+  const double worst_before = *std::min_element(before.begin(), before.end());
+  const double worst_after = *std::min_element(after.begin(), after.end());
+  if (inverted(after) <= inverted(before) && worst_after > worst_before + 1e-9) return true;
+  for (std::size_t i = 0; i < p.vertices.size(); ++i) m.V.row(p.vertices[i]) = start[i].transpose();
+  return false;
+}
+
+/// optimise_patch around every quad below `threshold`, worst first (a quad that an earlier patch
+/// lifted is skipped); returns the patches kept.
+int patches_below(const ProjectionTarget& target, quadmesh::QuadMesh& m, const Incidence& inc,
+                  const std::vector<char>& fixed, double threshold) {
+  std::vector<std::pair<double, int>> poor;
   for (Eigen::Index q = 0; q < m.Q.rows(); ++q) {
     const double s = scaled_jacobian(m, static_cast<int>(q));
-    worst = std::min(worst, s);
-    inverted += s <= 0;
+    if (s < threshold) poor.emplace_back(s, static_cast<int>(q));
   }
+  std::sort(poor.begin(), poor.end());
+  int kept = 0;
+  for (const auto& [s, q] : poor)
+    if (scaled_jacobian(m, q) < threshold) kept += optimise_patch(target, m, inc, fixed, q);
+  return kept;
 }
 
 }  // namespace
+
+MeshQuality mesh_quality(const quadmesh::QuadMesh& m) {
+  MeshQuality q;
+  if (m.Q.rows() == 0) return q;
+  std::vector<double> s(m.Q.rows());
+  for (Eigen::Index i = 0; i < m.Q.rows(); ++i) s[i] = scaled_jacobian(m, static_cast<int>(i));
+  std::sort(s.begin(), s.end());
+  q.n_inverted =
+      static_cast<int>(std::count_if(s.begin(), s.end(), [](double x) { return x <= 0; }));
+  q.worst = s.front();
+  q.p01 = s[static_cast<std::size_t>(0.01 * static_cast<double>(s.size() - 1))];
+  return q;
+}
+
+int optimise_patches(const ProjectionTarget& target, quadmesh::QuadMesh& m, double threshold) {
+  std::vector<char> fixed(m.V.rows(), 0);
+  for (int c : m.corners) fixed[c] = 1;
+  return patches_below(target, m, incidence(m), fixed, threshold);
+}
 
 UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m, double threshold,
                         int max_sweeps) {
@@ -229,7 +346,8 @@ UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m, d
   std::vector<char> fixed(m.V.rows(), 0);
   for (int c : m.corners) fixed[c] = 1;
   UntangleResult r;
-  mesh_quality(m, r.min_before, r.n_inverted_before);
+  const MeshQuality before = mesh_quality(m);
+  r.min_before = before.worst, r.n_inverted_before = before.n_inverted;
   const double lift = threshold + kSecondPassMargin;
   // Kept to the surface first: the quads below the threshold, restrained, then freely (what the
   // restraint left), then those below `lift`, restrained.
@@ -241,19 +359,18 @@ UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m, d
   // Freely first: the quads below the threshold, then those below `lift`, restrained.
   r.n_moves = sweep(target, m, inc, fixed, threshold, max_sweeps, false, r.iterations);
   r.n_moves += sweep(target, m, inc, fixed, lift, max_sweeps, true, r.iterations);
-  double worst_kept = 1.0, worst_free = 1.0;
-  int inverted_kept = 0, inverted_free = 0;
-  mesh_quality(kept, worst_kept, inverted_kept);
-  mesh_quality(m, worst_free, inverted_free);
+  const MeshQuality q_kept = mesh_quality(kept), q_free = mesh_quality(m);
   // The first keeps the quads closer to the input; it wins unless it leaves more inverted, or
   // its worst quad is clearly worse.
-  if (inverted_kept < inverted_free ||
-      (inverted_kept == inverted_free && worst_kept >= worst_free - kWorstTolerance)) {
+  if (q_kept.n_inverted < q_free.n_inverted ||
+      (q_kept.n_inverted == q_free.n_inverted && q_kept.worst >= q_free.worst - kWorstTolerance)) {
     m.V = kept.V;
     r.n_moves = kept_moves;
     r.iterations = kept_sweeps;
   }
-  mesh_quality(m, r.min_after, r.n_inverted_after);
+  r.n_patches = patches_below(target, m, inc, fixed, threshold);
+  const MeshQuality after = mesh_quality(m);
+  r.min_after = after.worst, r.n_inverted_after = after.n_inverted;
   return r;
 }
 

@@ -137,3 +137,34 @@ TEST_CASE("untangle's second pass improves poor quads without leaving the surfac
   CHECK(r.n_inverted_after == 0);
   CHECK(worst_centre_gap(m, surface) <= std::max(gap_before, 0.01) + 1e-12);
 }
+
+TEST_CASE("optimise_patches lifts the worst quad and leaves good meshes alone", "[subdivide]") {
+  Eigen::MatrixXd V(4, 3);
+  V << -1, -1, 0, 5, -1, 0, 5, 5, 0, -1, 5, 0;
+  Eigen::MatrixXi F(2, 3);
+  F << 0, 1, 2, 0, 2, 3;
+  const spatial::TriangleQuery surface(V, F);
+  const subdivide::ProjectionTarget t{&surface, Eigen::MatrixXi(0, 2), Eigen::VectorXi(0)};
+  quadmesh::QuadMesh m = grid(3);
+  m.vertex_curve.setConstant(-1);
+  // The centre quad (5, 6, 10, 9) sheared into a thin parallelogram, with 5 and 6 fixed (corners,
+  // as where a crease ends): only 9 and 10 can open it, and they must move together.
+  m.corners.conservativeResize(m.corners.size() + 2);
+  m.corners.tail(2) << 5, 6;
+  m.V.row(9) << 1.6, 1.15, 0.0;
+  m.V.row(10) << 2.6, 1.15, 0.0;
+  const subdivide::MeshQuality before = subdivide::mesh_quality(m);
+  REQUIRE(before.worst < 0.3);
+  const Eigen::MatrixXd start = m.V;
+  CHECK(subdivide::optimise_patches(t, m, 0.3) >= 1);
+  const subdivide::MeshQuality after = subdivide::mesh_quality(m);
+  INFO("worst " << before.worst << " -> " << after.worst);
+  CHECK(after.worst > before.worst + 0.1);
+  CHECK(after.n_inverted <= before.n_inverted);
+  for (int c : m.corners) CHECK(m.V.row(c) == start.row(c));
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v) CHECK(std::abs(m.V(v, 2)) < 1e-12);  // on the plane
+  quadmesh::QuadMesh good = grid(3);
+  const Eigen::MatrixXd good_start = good.V;
+  CHECK(subdivide::optimise_patches(t, good, 0.3) == 0);
+  CHECK(good.V == good_start);
+}

@@ -16,6 +16,16 @@ namespace specquad::subdivide {
 /// 1 for a square, <= 0 for an inverted corner.
 double scaled_jacobian(const quadmesh::QuadMesh& m, int q);
 
+/// Scaled Jacobian figures of a whole mesh, the ones the two orders are judged by.
+struct MeshQuality {
+  int n_inverted = 0;  ///< quads with scaled Jacobian <= 0
+  double worst = 1.0;  ///< the smallest scaled Jacobian
+  double p01 = 1.0;    ///< the 1st percentile (the value at index floor(0.01 (n - 1)), sorted)
+};
+
+/// The figures of `m` (no quads: all defaults).
+MeshQuality mesh_quality(const quadmesh::QuadMesh& m);
+
 struct UntangleResult {
   int n_moves = 0;            ///< accepted vertex moves
   int iterations = 0;         ///< sweeps done
@@ -23,7 +33,16 @@ struct UntangleResult {
   double min_after = 0.0;     ///< and after
   int n_inverted_before = 0;  ///< quads with scaled Jacobian <= 0
   int n_inverted_after = 0;
+  int n_patches = 0;  ///< patches around quads still below the threshold moved together
 };
+
+/// The last step of untangle: around each quad still below `threshold` (worst first), the free
+/// vertices of the quads sharing a vertex with it move together, by a pattern search on a soft
+/// minimum of their quads' scaled Jacobians, each projected back onto the input. A patch's moves
+/// are kept only if its worst quad is better and no more of its quads are inverted, so the
+/// mesh's worst quad never gets worse. Returns the patches kept. `m` is in the target's
+/// coordinates; corners stay put.
+int optimise_patches(const ProjectionTarget& target, quadmesh::QuadMesh& m, double threshold);
 
 /// Sweeps (at most `max_sweeps` each) over the vertices of quads whose scaled Jacobian is below
 /// `threshold`, then over those of quads below `threshold` + 0.1. A restrained sweep keeps a move
@@ -31,7 +50,7 @@ struct UntangleResult {
 /// midpoints of its edges) no further from the input surface than they were, or than 1% of
 /// their edges. Two orders are run from the same start: restrained, free, restrained at + 0.1;
 /// and free, restrained at + 0.1. The first is kept unless it leaves more quads inverted
-/// or its worst scaled Jacobian is lower by more than 0.01. `m` is
+/// or its worst scaled Jacobian is lower by more than 0.01. Then optimise_patches. `m` is
 /// in the coordinates of the projection target.
 UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m,
                         double threshold = 0.3, int max_sweeps = 20);

@@ -1,0 +1,27 @@
+#pragma once
+// The last steps of subdivide: Catmull-Clark levels with projection onto the input surface, and
+// untangling, in whichever of two orders gives the better mesh.
+
+#include "specquad/subdivide/untangle.hpp"
+
+namespace specquad::subdivide {
+
+struct RefinedMesh {
+  quadmesh::QuadMesh mesh;
+  UntangleResult untangled;        ///< the final untangling
+  double projection_move = 0.0;    ///< largest move of a new vertex onto the input
+  bool untangled_between = false;  ///< whether the kept order untangled before every level
+};
+
+/// `levels` Catmull-Clark levels of `coarse` (each projected onto `target`), then untangle(...,
+/// 0.3, max_sweeps). With levels > 0 and max_sweeps > 0 this is done twice from the same start:
+/// untangling before every level as well, and only at the end. Untangling the coarse mesh first
+/// opens cells squeezed at corners that the finer mesh inherits (beetle at one level: worst
+/// scaled Jacobian 0.006 -> 0.33); untangling only at the end lets each fine vertex find its own
+/// place (bunny 0.36 against 0.23). The one kept has fewer inverted quads, else a worst scaled
+/// Jacobian higher by more than 0.01, else the higher 1st percentile (ties: only at the end).
+/// `coarse` is in the target's coordinates and already on the input.
+RefinedMesh refine_and_untangle(const ProjectionTarget& target, const quadmesh::QuadMesh& coarse,
+                                int levels, int max_sweeps);
+
+}  // namespace specquad::subdivide

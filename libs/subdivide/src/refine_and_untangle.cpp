@@ -1,0 +1,41 @@
+#include "specquad/subdivide/refine_and_untangle.hpp"
+
+#include <algorithm>
+#include <vector>
+
+namespace specquad::subdivide {
+namespace {
+
+/// How much higher one order's worst scaled Jacobian must be to win on it alone.
+constexpr double kWorstMargin = 0.01;
+
+RefinedMesh refine(const ProjectionTarget& target, const quadmesh::QuadMesh& coarse, int levels,
+                   int max_sweeps, bool untangle_between) {
+  RefinedMesh r{coarse, {}, 0.0, untangle_between};
+  for (int level = 0; level < levels; ++level) {
+    if (untangle_between) untangle(target, r.mesh, 0.3, max_sweeps);
+    r.mesh = catmull_clark(r.mesh);
+    r.projection_move = std::max(r.projection_move, project_onto_input(target, r.mesh));
+  }
+  r.untangled = untangle(target, r.mesh, 0.3, max_sweeps);
+  return r;
+}
+
+/// Whether quality a is clearly better than b (see refine_and_untangle).
+bool better(const MeshQuality& a, const MeshQuality& b) {
+  if (a.n_inverted != b.n_inverted) return a.n_inverted < b.n_inverted;
+  if (std::abs(a.worst - b.worst) > kWorstMargin) return a.worst > b.worst;
+  return a.p01 > b.p01;
+}
+
+}  // namespace
+
+RefinedMesh refine_and_untangle(const ProjectionTarget& target, const quadmesh::QuadMesh& coarse,
+                                int levels, int max_sweeps) {
+  RefinedMesh at_end = refine(target, coarse, levels, max_sweeps, false);
+  if (levels == 0 || max_sweeps == 0) return at_end;
+  RefinedMesh between = refine(target, coarse, levels, max_sweeps, true);
+  return better(mesh_quality(between.mesh), mesh_quality(at_end.mesh)) ? between : at_end;
+}
+
+}  // namespace specquad::subdivide
