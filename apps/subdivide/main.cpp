@@ -28,6 +28,8 @@ struct Options {
   int levels = 0;               ///< Catmull-Clark levels
   bool untangle = true;         ///< repair inverted / badly shaped quads locally
   bool doublet_removal = true;  ///< dissolve interior valence-2 vertices of the layout
+  bool chord_balance = true;    ///< slide curve vertices along their curves to shorten chord gaps
+  double chord_quality = 0.5;   ///< ... keeping every quad at min(its scaled Jacobian, this)
   double pillow_angle = 180.0;  ///< degrees; a cell alone in a wider sector at a corner is pillowed
 };
 
@@ -130,17 +132,19 @@ void run(const Options& o, const std::string& command) {
   double projection_move = 0.0;
   subdivide::UntangleResult untangled;
   bool untangled_between = false;
+  subdivide::ChordBalance chords;
   {
     const spatial::TriangleQuery surface(ctx.V, ctx.F);
     const subdivide::ProjectionTarget target = projection_target(ctx, surface);
     timer.start("catmull-clark, projection and untangling");
     if (points.n_interpolated > 0) projection_move = subdivide::project_onto_input(target, m);
-    subdivide::RefinedMesh refined =
-        subdivide::refine_and_untangle(target, m, o.levels, o.untangle ? 20 : 0);
+    subdivide::RefinedMesh refined = subdivide::refine_and_untangle(
+        target, m, {o.levels, o.untangle ? 20 : 0, o.chord_balance, o.chord_quality});
     m = std::move(refined.mesh);
     projection_move = std::max(projection_move, refined.projection_move);
     untangled = refined.untangled;
     untangled_between = refined.untangled_between;
+    chords = refined.chords;
   }
   subdivide::to_input_coordinates(ctx.to_input, m);
 
@@ -149,7 +153,9 @@ void run(const Options& o, const std::string& command) {
                                        {"levels", o.levels},
                                        {"untangle", o.untangle},
                                        {"doublet_removal", o.doublet_removal},
-                                       {"pillow_angle", o.pillow_angle}});
+                                       {"pillow_angle", o.pillow_angle},
+                                       {"chord_balance", o.chord_balance},
+                                       {"chord_quality", o.chord_quality}});
   state.add_input_state("param", param_state);
   write_outputs(m, state);
   if (o.levels == 0) {
@@ -175,6 +181,11 @@ void run(const Options& o, const std::string& command) {
   mt["n_inverted"] = untangled.n_inverted_after;
   mt["n_patches_optimised"] = untangled.n_patches;
   mt["untangled_between_levels"] = untangled_between;
+  // The chord gaps in input units (the normalising map is a similarity).
+  const double to_input_scale = ctx.to_input.block<3, 1>(0, 0).norm();
+  mt["n_chord_slides"] = chords.n_moves;
+  mt["curve_chord_gap_max_before_slides"] = chords.max_gap_before * to_input_scale;
+  mt["curve_chord_gap_max"] = chords.max_gap_after * to_input_scale;
   state.timer().stop();
   log_info("subdivide: " + std::to_string(m.Q.rows()) + " quads, " + std::to_string(m.V.rows()) +
            " vertices, " + std::to_string(m.curve_edges.rows()) + " curve edges");
@@ -219,6 +230,16 @@ int main(int argc, char** argv) {
                  "its four sides by four quads), so that two quads share the corner; 360: never")
       ->capture_default_str()
       ->check(cli::closed(90.0, 360.0, "degrees"));
+  app.add_flag("--chord-balance,!--no-chord-balance", o.chord_balance,
+               "After untangling, slide each curve vertex along its curve, between its two curve "
+               "neighbours, to lower the larger distance from the curve to its two edges "
+               "(chords), where that exceeds 1% of the edges' length; its interior neighbours may "
+               "follow half-way (default on)");
+  app.add_option("--chord-quality", o.chord_quality,
+                 "A slide of --chord-balance is kept only if every quad it changes keeps a scaled "
+                 "Jacobian of at least min(its value before, this); 1: no quad gets worse")
+      ->capture_default_str()
+      ->check(cli::closed(0.0, 1.0, "scaled Jacobian"));
   add_common_options(app);
   return stage_main(app, argc, argv, [&] { run(o, command_line(argc, argv)); });
 }

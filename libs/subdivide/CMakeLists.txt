@@ -5,6 +5,7 @@ add_library(specquad_subdivide
   src/catmull_clark.cpp
   src/untangle.cpp
   src/refine_and_untangle.cpp
+  src/balance_curve_chords.cpp
   src/remove_doublets.cpp
   src/reflex_corners.cpp)
 target_include_directories(specquad_subdivide PUBLIC include)

@@ -48,6 +48,7 @@ OPTIONS = {
         "--in": None, "--out": None, "--resample": "quads along each cell side",
         "--levels": "Catmull-Clark levels", "--untangle": None, "--no-untangle": None,
         "--doublet-removal": None, "--no-doublet-removal": None, "--pillow-angle": "degrees",
+        "--chord-balance": None, "--no-chord-balance": None, "--chord-quality": "scaled Jacobian",
     },
     "mesh-report": {"--in": None, "--mesh": None, "--prep": None, "--out": None},
     "render": {

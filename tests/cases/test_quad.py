@@ -127,8 +127,35 @@ def case_beetle_close_features_dropped():
     expect(r["pure_quad"], "beetle: pure quad")
     expect_equal(r["n_inverted_quads"], 0, "beetle inverted quads")  # 3 before the MSC repairs
     expect(r["min_scaled_jacobian"] >= 0.15, f"beetle min scaled Jacobian {r['min_scaled_jacobian']}")
-    expect(r["hausdorff_fraction_of_diagonal"] < 0.015,
-           f"beetle Hausdorff {r['hausdorff_fraction_of_diagonal']}")
+    expect(r["hausdorff_fraction_of_diagonal"] < 0.006,
+           f"beetle Hausdorff {r['hausdorff_fraction_of_diagonal']}")  # 0.0123 before the slides
+    check_chord_balance(out, r, "beetle")
+
+
+def check_chord_balance(out, r, model):
+    """Curve vertices slide along their curves where a chord cuts a bend (beetle: one boundary edge
+    between two holes held the Hausdorff distance). Against --no-chord-balance on the same param
+    state: the largest chord gap and the Hausdorff distance fall, the worst quad stays."""
+    q = metrics(out / "quad")
+    off = out / "unbalanced"
+    run("subdivide", "--in", out / "param", "--out", off / "quad", "--no-chord-balance")
+    run("mesh-report", "--in", off / "quad", "--out", off / "report.json", "--quiet")
+    before = metrics_report(off)
+    q_off = metrics(off / "quad")
+    print(f"{model}: {q['n_chord_slides']} chord slides; largest chord gap "
+          f"{q['curve_chord_gap_max_before_slides']:.4g} -> {q['curve_chord_gap_max']:.4g}, "
+          f"Hausdorff {before['hausdorff_fraction_of_diagonal']:.4f} -> "
+          f"{r['hausdorff_fraction_of_diagonal']:.4f}")
+    expect_equal(q_off["n_chord_slides"], 0, f"{model}: slides with --no-chord-balance")
+    expect_equal(q_off["curve_chord_gap_max"], q_off["curve_chord_gap_max_before_slides"],
+                 f"{model}: chord gap without slides")
+    expect(q["n_chord_slides"] > 0, f"{model}: no chord slide")
+    expect(q["curve_chord_gap_max"] < 0.5 * q["curve_chord_gap_max_before_slides"],
+           f"{model}: largest chord gap {q['curve_chord_gap_max']}")
+    expect(r["hausdorff_fraction_of_diagonal"] < before["hausdorff_fraction_of_diagonal"],
+           f"{model}: Hausdorff with the slides")
+    expect(r["min_scaled_jacobian"] >= before["min_scaled_jacobian"] - 1e-12,
+           f"{model}: worst quad with the slides")
 
 
 def case_bunny_holes_without_needle_fans():

@@ -1,6 +1,7 @@
 #include "specquad/subdivide/refine_and_untangle.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace specquad::subdivide {
@@ -9,15 +10,20 @@ namespace {
 /// How much higher one order's worst scaled Jacobian must be to win on it alone.
 constexpr double kWorstMargin = 0.01;
 
-RefinedMesh refine(const ProjectionTarget& target, const quadmesh::QuadMesh& coarse, int levels,
-                   int max_sweeps, bool untangle_between) {
-  RefinedMesh r{coarse, {}, 0.0, untangle_between};
-  for (int level = 0; level < levels; ++level) {
-    if (untangle_between) untangle(target, r.mesh, 0.3, max_sweeps);
+RefinedMesh refine(const ProjectionTarget& target, const quadmesh::QuadMesh& coarse,
+                   const RefineOptions& o, bool untangle_between) {
+  RefinedMesh r{coarse, {}, {}, 0.0, untangle_between};
+  for (int level = 0; level < o.levels; ++level) {
+    if (untangle_between) untangle(target, r.mesh, 0.3, o.max_sweeps);
     r.mesh = catmull_clark(r.mesh);
     r.projection_move = std::max(r.projection_move, project_onto_input(target, r.mesh));
   }
-  r.untangled = untangle(target, r.mesh, 0.3, max_sweeps);
+  r.untangled = untangle(target, r.mesh, 0.3, o.max_sweeps);
+  if (o.balance_chords) {
+    r.chords = balance_curve_chords(target, r.mesh, o.chord_quality);
+  } else {
+    r.chords.max_gap_before = r.chords.max_gap_after = max_curve_chord_gap(target, r.mesh);
+  }
   return r;
 }
 
@@ -31,10 +37,10 @@ bool better(const MeshQuality& a, const MeshQuality& b) {
 }  // namespace
 
 RefinedMesh refine_and_untangle(const ProjectionTarget& target, const quadmesh::QuadMesh& coarse,
-                                int levels, int max_sweeps) {
-  RefinedMesh at_end = refine(target, coarse, levels, max_sweeps, false);
-  if (levels == 0 || max_sweeps == 0) return at_end;
-  RefinedMesh between = refine(target, coarse, levels, max_sweeps, true);
+                                const RefineOptions& o) {
+  RefinedMesh at_end = refine(target, coarse, o, false);
+  if (o.levels == 0 || o.max_sweeps == 0) return at_end;
+  RefinedMesh between = refine(target, coarse, o, true);
   return better(mesh_quality(between.mesh), mesh_quality(at_end.mesh)) ? between : at_end;
 }
 

@@ -3,6 +3,7 @@
 
 #include "grid_mesh.hpp"
 #include "specquad/subdivide/catmull_clark.hpp"
+#include "specquad/subdivide/refine_and_untangle.hpp"
 #include "specquad/subdivide/untangle.hpp"
 
 using namespace specquad;
@@ -167,4 +168,35 @@ TEST_CASE("optimise_patches lifts the worst quad and leaves good meshes alone", 
   const Eigen::MatrixXd good_start = good.V;
   CHECK(subdivide::optimise_patches(t, good, 0.3) == 0);
   CHECK(good.V == good_start);
+}
+
+TEST_CASE("refine_and_untangle keeps the better of untangling between levels and at the end",
+          "[subdivide]") {
+  Eigen::MatrixXd V(4, 3);
+  V << -1, -1, 0, 5, -1, 0, 5, 5, 0, -1, 5, 0;
+  Eigen::MatrixXi F(2, 3);
+  F << 0, 1, 2, 0, 2, 3;
+  const spatial::TriangleQuery surface(V, F);
+  const subdivide::ProjectionTarget t{&surface, Eigen::MatrixXi(0, 2), Eigen::VectorXi(0)};
+  quadmesh::QuadMesh m = grid(3);
+  m.vertex_curve.setConstant(-1);
+  m.V.row(5) << 2.6, 2.7, 0.0;  // folds the quads around (1, 1)
+  // Untangling only at the end, by hand.
+  quadmesh::QuadMesh at_end = subdivide::catmull_clark(m);
+  subdivide::project_onto_input(t, at_end);
+  subdivide::untangle(t, at_end);
+  const subdivide::MeshQuality q_end = subdivide::mesh_quality(at_end);
+  const subdivide::RefinedMesh r = subdivide::refine_and_untangle(t, m, {1, 20});
+  const subdivide::MeshQuality q = subdivide::mesh_quality(r.mesh);
+  CHECK(r.mesh.Q.rows() == 4 * m.Q.rows());
+  CHECK(q.n_inverted <= q_end.n_inverted);
+  CHECK(q.worst >= q_end.worst - 0.01);
+  CHECK(q.n_inverted == 0);
+  CHECK(r.untangled.n_inverted_after == q.n_inverted);
+  // Level 0: untangling once, as untangle itself.
+  quadmesh::QuadMesh once = m;
+  subdivide::untangle(t, once);
+  const subdivide::RefinedMesh r0 = subdivide::refine_and_untangle(t, m, {0, 20});
+  CHECK(r0.mesh.V == once.V);
+  CHECK_FALSE(r0.untangled_between);
 }
