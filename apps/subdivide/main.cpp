@@ -233,8 +233,8 @@ int main(int argc, char** argv) {
   app.add_flag("--chord-balance,!--no-chord-balance", o.chord_balance,
                "After untangling, slide each curve vertex along its curve, between its two curve "
                "neighbours, to lower the larger distance from the curve to its two edges "
-               "(chords), where that exceeds 1% of the edges' length; its interior neighbours may "
-               "follow half-way (default on)");
+               "(chords), where one exceeds 3% of the edges' length, down to 1%; its interior "
+               "neighbours may follow half-way (default on)");
   app.add_option("--chord-quality", o.chord_quality,
                  "A slide of --chord-balance is kept only if every quad it changes keeps a scaled "
                  "Jacobian of at least min(its value before, this); 1: no quad gets worse")

@@ -12,8 +12,12 @@
 namespace specquad::subdivide {
 namespace {
 
-/// Chords that stray less than this fraction of their edge's length from the curve stay.
+/// A vertex slides only where one of its chords strays more than kGapTrigger times kGapTolerance
+/// of its edges' length from the curve, and only until both are within kGapTolerance (the
+/// tolerance of mesh-report's feature alignment): sliding every chord above 1% sheared the curve
+/// quads of fandisk's flanks for no gain in distance (mean |angle - 90| 6.6 -> 9.0 degrees).
 constexpr double kGapTolerance = 0.01;
+constexpr double kGapTrigger = 3.0;
 /// How far a curve vertex's interior neighbours follow its slide when it cannot move alone.
 constexpr double kFollow = 0.5;
 
@@ -268,12 +272,10 @@ ChordBalance balance_curve_chords(const ProjectionTarget& target, quadmesh::Quad
       };
       double t = sp.tv, best = cost(t);
       const double width = sp.tb - sp.ta;
-      // A chord within kGapTolerance of its edge's length is left alone: it already follows its
-      // curve as closely as mesh-report's alignment asks.
       const double enough = kGapTolerance * 0.5 *
                             ((m.V.row(nb[v][0]) - old.transpose()).norm() +
                              (m.V.row(nb[v][1]) - old.transpose()).norm());
-      if (best <= enough) continue;
+      if (best <= enough * kGapTrigger) continue;
       for (double step = 0.25 * width; step >= width / 64.0; step *= 0.5)
         for (bool improved = true; improved && best > enough;) {
           improved = false;

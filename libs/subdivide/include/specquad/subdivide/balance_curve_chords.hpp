@@ -19,11 +19,13 @@ struct ChordBalance {
 double max_curve_chord_gap(const ProjectionTarget& target, const quadmesh::QuadMesh& m);
 
 /// Sweeps (at most `max_sweeps`) over the curve vertices that are not corners and have two curve
-/// edges on their own curve: each slides along its curve, between its two curve neighbours, to
-/// lower the larger of its two edges' chord gaps (pattern search on arc length, from a quarter
-/// of the span down to 1/64). A slide is kept only if no quad around the vertex becomes inverted
-/// and its worst scaled Jacobian stays at least min(its value before, `min_quality`). Vertices
-/// land exactly on the input curve. `m` is in the target's coordinates.
+/// edges on their own curve. Where one of its two chords strays from the curve by more than 3%
+/// of the edges' mean length, the vertex slides along its curve, between its two curve
+/// neighbours, to lower the larger gap (pattern search on arc length, from a quarter of the span
+/// down to 1/64) until both are within 1%; alone, or with its interior edge neighbours following
+/// half-way (projected onto the surface). A slide is kept only if no quad it changes becomes
+/// inverted and each keeps a scaled Jacobian of at least min(its value before, `min_quality`).
+/// Curve vertices land exactly on the input curve. `m` is in the target's coordinates.
 ChordBalance balance_curve_chords(const ProjectionTarget& target, quadmesh::QuadMesh& m,
                                   double min_quality = 0.5, int max_sweeps = 10);
 
