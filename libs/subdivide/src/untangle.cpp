@@ -17,6 +17,9 @@ const std::vector<double> kLowQualityRadii{0.25, 0.125, 0.0625};
 constexpr double kWorstTolerance = 0.01;
 /// The second pass treats quads below the threshold plus this, keeping to the input surface.
 constexpr double kSecondPassMargin = 0.1;
+/// The third pass: quads below this, restrained, in at most kSmoothSweeps sweeps.
+constexpr double kSmoothThreshold = 0.75;
+constexpr int kSmoothSweeps = 4;
 /// optimise_patch's soft minimum: exp(-t (s - min)) weighs a quad 0.05 above the worst by 1/20.
 constexpr double kSoftMinimumSharpness = 60.0;
 /// optimise_patch gives up after this many trial positions per patch.
@@ -369,6 +372,9 @@ UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m, d
     r.iterations = kept_sweeps;
   }
   r.n_patches = patches_below(target, m, inc, fixed, threshold);
+  // Last, the quads below kSmoothThreshold, restrained, in a few sweeps.
+  r.n_moves += sweep(target, m, inc, fixed, kSmoothThreshold, std::min(max_sweeps, kSmoothSweeps),
+                     true, r.iterations);
   const MeshQuality after = mesh_quality(m);
   r.min_after = after.worst, r.n_inverted_after = after.n_inverted;
   return r;
