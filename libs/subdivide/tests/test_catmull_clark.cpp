@@ -200,3 +200,21 @@ TEST_CASE("refine_and_untangle keeps the better of untangling between levels and
   CHECK(r0.mesh.V == once.V);
   CHECK_FALSE(r0.untangled_between);
 }
+
+TEST_CASE("untangle's third pass lifts quads that are fair but below 0.75", "[subdivide]") {
+  const spatial::TriangleQuery surface = roof();
+  const subdivide::ProjectionTarget t{&surface, Eigen::MatrixXi(0, 2), Eigen::VectorXi(0)};
+  quadmesh::QuadMesh m = grid(3);
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v) m.V(v, 2) = -std::abs(m.V(v, 0) - 1.5) / 2;
+  m.vertex_curve.setConstant(-1);
+  m.V.row(5) << 1.3, 1.35, -0.1;  // interior vertex (1, 1) pulled towards (2, 2), on the roof
+  const subdivide::MeshQuality before = subdivide::mesh_quality(m);
+  INFO("worst scaled Jacobian before " << before.worst);
+  REQUIRE(before.worst > 0.4);  // so only the third pass acts
+  REQUIRE(before.worst < 0.75);
+  const double gap_before = worst_centre_gap(m, surface);
+  const subdivide::UntangleResult r = subdivide::untangle(t, m);
+  CHECK(r.n_moves > 0);
+  CHECK(r.min_after > before.worst + 0.05);
+  CHECK(worst_centre_gap(m, surface) <= std::max(gap_before, 0.01) + 1e-12);
+}
