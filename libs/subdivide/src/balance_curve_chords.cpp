@@ -7,6 +7,7 @@
 #include <map>
 #include <vector>
 
+#include "specquad/spatial/closest_point.hpp"
 #include "specquad/subdivide/untangle.hpp"
 
 namespace specquad::subdivide {
@@ -106,15 +107,6 @@ Eigen::Vector3d point_at(const Polyline& pl, double t) {
   return pl.p[i] + u * (pl.p[i + 1] - pl.p[i]);
 }
 
-/// Distance from x to the segment a-b.
-double segment_distance(const Eigen::Vector3d& x, const Eigen::Vector3d& a,
-                        const Eigen::Vector3d& b) {
-  const Eigen::Vector3d d = b - a;
-  const double len2 = d.squaredNorm();
-  const double u = len2 > 0 ? std::clamp((x - a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (a + u * d - x).norm();
-}
-
 /// Largest distance from the curve between arc lengths t0 < t1 (t1 may pass the end of a closed
 /// curve) to the chord joining its ends: reached at a polyline vertex, since the distance to a
 /// segment is convex along each straight piece.
@@ -128,7 +120,7 @@ double chord_gap(const Polyline& pl, double t0, double t1) {
     auto i = static_cast<std::size_t>(std::upper_bound(pl.s.begin(), pl.s.end(), t0 - offset) -
                                       pl.s.begin());
     for (; i < pl.p.size() && pl.s[i] + offset < t1; ++i)
-      gap = std::max(gap, segment_distance(pl.p[i], a, b));
+      gap = std::max(gap, std::sqrt(spatial::squared_distance_to_segment(pl.p[i], a, b)));
   }
   return gap;
 }

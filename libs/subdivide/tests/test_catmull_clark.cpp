@@ -10,6 +10,19 @@ using namespace specquad;
 
 using subdivide::test::grid;
 
+namespace {
+
+/// The plane z = 0 over [-1, 5]^2, as two triangles.
+spatial::TriangleQuery plane() {
+  Eigen::MatrixXd V(4, 3);
+  V << -1, -1, 0, 5, -1, 0, 5, 5, 0, -1, 5, 0;
+  Eigen::MatrixXi F(2, 3);
+  F << 0, 1, 2, 0, 2, 3;
+  return spatial::TriangleQuery(V, F);
+}
+
+}  // namespace
+
 TEST_CASE("Catmull-Clark of a flat grid with boundary creases is the twice finer grid",
           "[subdivide]") {
   const quadmesh::QuadMesh m = grid(3);
@@ -72,11 +85,7 @@ TEST_CASE("projection puts vertices on the surface and curve vertices on their c
 }
 
 TEST_CASE("untangle repairs a folded quad on a plane and leaves good quads alone", "[subdivide]") {
-  Eigen::MatrixXd V(4, 3);
-  V << -1, -1, 0, 5, -1, 0, 5, 5, 0, -1, 5, 0;
-  Eigen::MatrixXi F(2, 3);
-  F << 0, 1, 2, 0, 2, 3;
-  const spatial::TriangleQuery surface(V, F);
+  const spatial::TriangleQuery surface = plane();
   const subdivide::ProjectionTarget t{&surface, Eigen::MatrixXi(0, 2), Eigen::VectorXi(0)};
   quadmesh::QuadMesh m = grid(3);
   m.V.row(5) << 2.6, 2.7, 0.0;  // interior vertex (1,1) pushed past (2,2): folds its quads
@@ -140,11 +149,7 @@ TEST_CASE("untangle's second pass improves poor quads without leaving the surfac
 }
 
 TEST_CASE("optimise_patches lifts the worst quad and leaves good meshes alone", "[subdivide]") {
-  Eigen::MatrixXd V(4, 3);
-  V << -1, -1, 0, 5, -1, 0, 5, 5, 0, -1, 5, 0;
-  Eigen::MatrixXi F(2, 3);
-  F << 0, 1, 2, 0, 2, 3;
-  const spatial::TriangleQuery surface(V, F);
+  const spatial::TriangleQuery surface = plane();
   const subdivide::ProjectionTarget t{&surface, Eigen::MatrixXi(0, 2), Eigen::VectorXi(0)};
   quadmesh::QuadMesh m = grid(3);
   m.vertex_curve.setConstant(-1);
@@ -172,11 +177,7 @@ TEST_CASE("optimise_patches lifts the worst quad and leaves good meshes alone", 
 
 TEST_CASE("refine_and_untangle keeps the better of untangling between levels and at the end",
           "[subdivide]") {
-  Eigen::MatrixXd V(4, 3);
-  V << -1, -1, 0, 5, -1, 0, 5, 5, 0, -1, 5, 0;
-  Eigen::MatrixXi F(2, 3);
-  F << 0, 1, 2, 0, 2, 3;
-  const spatial::TriangleQuery surface(V, F);
+  const spatial::TriangleQuery surface = plane();
   const subdivide::ProjectionTarget t{&surface, Eigen::MatrixXi(0, 2), Eigen::VectorXi(0)};
   quadmesh::QuadMesh m = grid(3);
   m.vertex_curve.setConstant(-1);
