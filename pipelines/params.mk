@@ -58,6 +58,10 @@ PILLOW_ANGLE ?= 180
 # curves to shorten the chords' gaps, keeping every quad at min(its scaled Jacobian, CHORD_QUALITY)
 CHORDS ?= 1
 CHORD_QUALITY ?= 0.5
+# ALIGN=0 leaves them off the curves' bends; else they slide onto them where that puts more curve
+# length on the quad edges (feature alignment), keeping every quad at min(its SJ, ALIGN_QUALITY)
+ALIGN ?= 1
+ALIGN_QUALITY ?= 0.7
 # render: the model's up axis (z for CAD parts, y for most scans) and the view (auto or AZ,EL)
 RENDER_UP ?= z
 RENDER_VIEW ?= auto
@@ -80,7 +84,8 @@ RENDER_ARGS := --up $(RENDER_UP) --view $(RENDER_VIEW)
 QUAD_ARGS := --resample $(RESAMPLE) $(if $(filter-out 0,$(SUBDIV)),--levels $(SUBDIV)) \
   $(if $(filter 0 no false,$(UNTANGLE)),--no-untangle) \
   $(if $(filter 0 no false,$(DOUBLETS)),--no-doublet-removal) --pillow-angle $(PILLOW_ANGLE) \
-  $(if $(filter 0 no false,$(CHORDS)),--no-chord-balance) --chord-quality $(CHORD_QUALITY)
+  $(if $(filter 0 no false,$(CHORDS)),--no-chord-balance) --chord-quality $(CHORD_QUALITY) \
+  $(if $(filter 0 no false,$(ALIGN)),--no-curve-align) --align-quality $(ALIGN_QUALITY)
 
 .PHONY: help
 help:
@@ -89,5 +94,5 @@ help:
 	@echo "  LAMBDA=$(LAMBDA)  QUADS=$(QUADS)  DENSITY=$(DENSITY)  FEATURES=$(FEATURES)"
 	@echo "  FEATURE_ANGLE=$(FEATURE_ANGLE)  CORNER_ANGLE=$(CORNER_ANGLE)  MIN_FRAGMENT=$(MIN_FRAGMENT)  MIN_FEATURE_QUADS=$(MIN_FEATURE_QUADS)  CORNER_WINDOW=$(CORNER_WINDOW)  MIN_FEATURE_SEPARATION=$(MIN_FEATURE_SEPARATION)"
 	@echo "  STENCIL_CONDITION=$(STENCIL_CONDITION)  DEPENDENCE_TOL=$(DEPENDENCE_TOL)  CURVE_FIT_RADIUS=$(CURVE_FIT_RADIUS)  SOLVER=$(SOLVER)  QE_MODE=$(QE_MODE)  PERSISTENCE=$(PERSISTENCE)"
-	@echo "  REFINE=$(REFINE)  REFINE_MU=$(REFINE_MU)  REPAIR=$(REPAIR)  VIB_ITERS=$(VIB_ITERS)  VIB_OMEGA=$(VIB_OMEGA)  VIB_XI=$(VIB_XI)  VIB_STEP_TOL=$(VIB_STEP_TOL)  RELAX=$(RELAX)  SUBDIV=$(SUBDIV)  RESAMPLE=$(RESAMPLE)  UNTANGLE=$(UNTANGLE)  DOUBLETS=$(DOUBLETS)  PILLOW_ANGLE=$(PILLOW_ANGLE)  CHORDS=$(CHORDS)  CHORD_QUALITY=$(CHORD_QUALITY)  RENDER_UP=$(RENDER_UP)  RENDER_VIEW=$(RENDER_VIEW)"
+	@echo "  REFINE=$(REFINE)  REFINE_MU=$(REFINE_MU)  REPAIR=$(REPAIR)  VIB_ITERS=$(VIB_ITERS)  VIB_OMEGA=$(VIB_OMEGA)  VIB_XI=$(VIB_XI)  VIB_STEP_TOL=$(VIB_STEP_TOL)  RELAX=$(RELAX)  SUBDIV=$(SUBDIV)  RESAMPLE=$(RESAMPLE)  UNTANGLE=$(UNTANGLE)  DOUBLETS=$(DOUBLETS)  PILLOW_ANGLE=$(PILLOW_ANGLE)  CHORDS=$(CHORDS)  CHORD_QUALITY=$(CHORD_QUALITY)  ALIGN=$(ALIGN)  ALIGN_QUALITY=$(ALIGN_QUALITY)  RENDER_UP=$(RENDER_UP)  RENDER_VIEW=$(RENDER_VIEW)"
 	@echo "Targets: all (default), $(STATE)/<stage> for stage in $(STAGES), test, build, deps, clean"

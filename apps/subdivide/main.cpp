@@ -28,8 +28,10 @@ struct Options {
   int levels = 0;               ///< Catmull-Clark levels
   bool untangle = true;         ///< repair inverted / badly shaped quads locally
   bool doublet_removal = true;  ///< dissolve interior valence-2 vertices of the layout
+  bool curve_align = true;      ///< slide curve vertices onto the curves' bends (feature alignment)
   bool chord_balance = true;    ///< slide curve vertices along their curves to shorten chord gaps
   double chord_quality = 0.5;   ///< ... keeping every quad at min(its scaled Jacobian, this)
+  double align_quality = 0.7;   ///< the same for the slides of curve_align
   double pillow_angle = 180.0;  ///< degrees; a cell alone in a wider sector at a corner is pillowed
 };
 
@@ -133,18 +135,22 @@ void run(const Options& o, const std::string& command) {
   subdivide::UntangleResult untangled;
   bool untangled_between = false;
   subdivide::ChordBalance chords;
+  subdivide::CurveAlignment alignment;
   {
     const spatial::TriangleQuery surface(ctx.V, ctx.F);
     const subdivide::ProjectionTarget target = projection_target(ctx, surface);
     timer.start("catmull-clark, projection and untangling");
     if (points.n_interpolated > 0) projection_move = subdivide::project_onto_input(target, m);
-    subdivide::RefinedMesh refined = subdivide::refine_and_untangle(
-        target, m, {o.levels, o.untangle ? 20 : 0, o.chord_balance, o.chord_quality});
+    subdivide::RefinedMesh refined =
+        subdivide::refine_and_untangle(target, m,
+                                       {o.levels, o.untangle ? 20 : 0, o.curve_align,
+                                        o.chord_balance, o.chord_quality, o.align_quality});
     m = std::move(refined.mesh);
     projection_move = std::max(projection_move, refined.projection_move);
     untangled = refined.untangled;
     untangled_between = refined.untangled_between;
     chords = refined.chords;
+    alignment = refined.alignment;
   }
   subdivide::to_input_coordinates(ctx.to_input, m);
 
@@ -154,8 +160,10 @@ void run(const Options& o, const std::string& command) {
                                        {"untangle", o.untangle},
                                        {"doublet_removal", o.doublet_removal},
                                        {"pillow_angle", o.pillow_angle},
+                                       {"curve_align", o.curve_align},
                                        {"chord_balance", o.chord_balance},
-                                       {"chord_quality", o.chord_quality}});
+                                       {"chord_quality", o.chord_quality},
+                                       {"align_quality", o.align_quality}});
   state.add_input_state("param", param_state);
   write_outputs(m, state);
   if (o.levels == 0) {
@@ -183,6 +191,9 @@ void run(const Options& o, const std::string& command) {
   mt["untangled_between_levels"] = untangled_between;
   // The chord gaps in input units (the normalising map is a similarity).
   const double to_input_scale = ctx.to_input.block<3, 1>(0, 0).norm();
+  mt["n_alignment_slides"] = alignment.n_moves;
+  mt["curve_alignment_before_slides"] = alignment.aligned_before;
+  mt["curve_alignment"] = alignment.aligned_after;
   mt["n_chord_slides"] = chords.n_moves;
   mt["curve_chord_gap_max_before_slides"] = chords.max_gap_before * to_input_scale;
   mt["curve_chord_gap_max"] = chords.max_gap_after * to_input_scale;
@@ -230,6 +241,12 @@ int main(int argc, char** argv) {
                  "its four sides by four quads), so that two quads share the corner; 360: never")
       ->capture_default_str()
       ->check(cli::closed(90.0, 360.0, "degrees"));
+  app.add_flag("--curve-align,!--no-curve-align", o.curve_align,
+               "After untangling, slide the curve vertices along their curves (each within 0.4 "
+               "of its curve edges) to where the most curve length lies within 1% of an edge's "
+               "length from its edge, as mesh-report's feature alignment counts it: chosen per "
+               "run of curve vertices by dynamic programming over the input polyline's vertices; "
+               "interior neighbours may follow half-way (default on)");
   app.add_flag("--chord-balance,!--no-chord-balance", o.chord_balance,
                "After untangling, slide each curve vertex along its curve, between its two curve "
                "neighbours, to lower the larger distance from the curve to its two edges "
@@ -237,6 +254,11 @@ int main(int argc, char** argv) {
                "neighbours may follow half-way (default on)");
   app.add_option("--chord-quality", o.chord_quality,
                  "A slide of --chord-balance is kept only if every quad it changes keeps a scaled "
+                 "Jacobian of at least min(its value before, this); 1: no quad gets worse")
+      ->capture_default_str()
+      ->check(cli::closed(0.0, 1.0, "scaled Jacobian"));
+  app.add_option("--align-quality", o.align_quality,
+                 "A slide of --curve-align is kept only if every quad it changes keeps a scaled "
                  "Jacobian of at least min(its value before, this); 1: no quad gets worse")
       ->capture_default_str()
       ->check(cli::closed(0.0, 1.0, "scaled Jacobian"));

@@ -6,6 +6,9 @@ add_library(specquad_subdivide
   src/untangle.cpp
   src/refine_and_untangle.cpp
   src/balance_curve_chords.cpp
+  src/align_curve_vertices.cpp
+  src/curve_polyline.cpp
+  src/curve_slide.cpp
   src/remove_doublets.cpp
   src/reflex_corners.cpp)
 target_include_directories(specquad_subdivide PUBLIC include)

@@ -49,6 +49,7 @@ OPTIONS = {
         "--levels": "Catmull-Clark levels", "--untangle": None, "--no-untangle": None,
         "--doublet-removal": None, "--no-doublet-removal": None, "--pillow-angle": "degrees",
         "--chord-balance": None, "--no-chord-balance": None, "--chord-quality": "scaled Jacobian",
+        "--curve-align": None, "--no-curve-align": None, "--align-quality": "scaled Jacobian",
     },
     "mesh-report": {"--in": None, "--mesh": None, "--prep": None, "--out": None},
     "render": {

@@ -130,6 +130,38 @@ def case_beetle_close_features_dropped():
     expect(r["hausdorff_fraction_of_diagonal"] < 0.006,
            f"beetle Hausdorff {r['hausdorff_fraction_of_diagonal']}")  # 0.0123 before the slides
     check_chord_balance(out, r, "beetle")
+    check_curve_alignment(out, r, "beetle")
+
+
+def check_curve_alignment(out, r, model):
+    """Curve vertices slide onto the bends of their curves where that puts more curve length on
+    the quad edges (beetle: 0.554 -> 0.626 of the curve length). Against --no-curve-align on the
+    same param state: mesh-report's feature alignment rises, while the largest chord gap, the
+    Hausdorff distance and the worst quad stay."""
+    q = metrics(out / "quad")
+    off = out / "unaligned"
+    run("subdivide", "--in", out / "param", "--out", off / "quad", "--no-curve-align")
+    run("mesh-report", "--in", off / "quad", "--out", off / "report.json", "--quiet")
+    before = metrics_report(off)
+    q_off = metrics(off / "quad")
+    print(f"{model}: {q['n_alignment_slides']} alignment slides; own-chord alignment "
+          f"{q['curve_alignment_before_slides']:.3f} -> {q['curve_alignment']:.3f}, feature alignment "
+          f"{before['feature_alignment_fraction']:.3f} -> {r['feature_alignment_fraction']:.3f}, "
+          f"Hausdorff {before['hausdorff_fraction_of_diagonal']:.4f} -> "
+          f"{r['hausdorff_fraction_of_diagonal']:.4f}")
+    expect_equal(q_off["n_alignment_slides"], 0, f"{model}: slides with --no-curve-align")
+    expect_equal(q_off["curve_alignment"], q_off["curve_alignment_before_slides"],
+                 f"{model}: alignment without slides")
+    expect(q["curve_alignment"] > q["curve_alignment_before_slides"] + 0.05,
+           f"{model}: own-chord alignment {q['curve_alignment']}")
+    expect(r["feature_alignment_fraction"] > before["feature_alignment_fraction"] + 0.03,
+           f"{model}: feature alignment with the slides")
+    expect(q["curve_chord_gap_max"] <= q_off["curve_chord_gap_max"] * (1 + 1e-9),
+           f"{model}: largest chord gap with the slides")
+    expect(r["hausdorff_fraction_of_diagonal"] <= 1.02 * before["hausdorff_fraction_of_diagonal"],
+           f"{model}: Hausdorff with the slides")
+    expect(r["min_scaled_jacobian"] >= before["min_scaled_jacobian"] - 1e-12,
+           f"{model}: worst quad with the slides")
 
 
 def check_chord_balance(out, r, model):

@@ -12,7 +12,7 @@ constexpr double kWorstMargin = 0.01;
 
 RefinedMesh refine(const ProjectionTarget& target, const quadmesh::QuadMesh& coarse,
                    const RefineOptions& o, bool untangle_between) {
-  RefinedMesh r{coarse, {}, {}, 0.0, untangle_between};
+  RefinedMesh r{coarse, {}, {}, {}, 0.0, untangle_between};
   for (int level = 0; level < o.levels; ++level) {
     if (untangle_between) untangle(target, r.mesh, 0.3, o.max_sweeps);
     r.mesh = catmull_clark(r.mesh);
@@ -23,6 +23,11 @@ RefinedMesh refine(const ProjectionTarget& target, const quadmesh::QuadMesh& coa
     r.chords = balance_curve_chords(target, r.mesh, o.chord_quality);
   } else {
     r.chords.max_gap_before = r.chords.max_gap_after = max_curve_chord_gap(target, r.mesh);
+  }
+  if (o.align_curves) {
+    r.alignment = align_curve_vertices(target, r.mesh, o.align_quality);
+  } else {
+    r.alignment.aligned_before = r.alignment.aligned_after = curve_alignment(target, r.mesh);
   }
   return r;
 }

@@ -39,4 +39,23 @@ inline quadmesh::QuadMesh grid(int n) {
   return m;
 }
 
+/// The square [0, 3]^2 in the plane z = 0 as two triangles, with its four sides as one closed
+/// curve: the surface under grid(3).
+struct SquareSurface {
+  Eigen::MatrixXd V;
+  Eigen::MatrixXi F;
+  Eigen::MatrixXi sides;  ///< curve edges (curve 0)
+};
+
+inline SquareSurface square_surface() {
+  SquareSurface s;
+  s.V.resize(4, 3);
+  s.V << 0, 0, 0, 3, 0, 0, 3, 3, 0, 0, 3, 0;
+  s.F.resize(2, 3);
+  s.F << 0, 1, 2, 0, 2, 3;
+  s.sides.resize(4, 2);
+  s.sides << 0, 1, 1, 2, 2, 3, 3, 0;
+  return s;
+}
+
 }  // namespace specquad::subdivide::test

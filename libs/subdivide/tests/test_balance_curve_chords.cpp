@@ -85,15 +85,10 @@ TEST_CASE("balance_curve_chords spreads curve vertices along a bend and keeps qu
 }
 
 TEST_CASE("balance_curve_chords leaves straight curves alone", "[subdivide]") {
-  Eigen::MatrixXd V(4, 3);
-  V << 0, 0, 0, 3, 0, 0, 3, 3, 0, 0, 3, 0;
-  Eigen::MatrixXi F(2, 3);
-  F << 0, 1, 2, 0, 2, 3;
-  Eigen::MatrixXi sides(4, 2);
-  sides << 0, 1, 1, 2, 2, 3, 3, 0;
-  const spatial::TriangleQuery surface(V, F);
+  const subdivide::test::SquareSurface sq = subdivide::test::square_surface();
+  const spatial::TriangleQuery surface(sq.V, sq.F);
   // One closed curve round the square (its corners are the grid's corners).
-  const subdivide::ProjectionTarget t{&surface, sides, Eigen::VectorXi::Zero(4)};
+  const subdivide::ProjectionTarget t{&surface, sq.sides, Eigen::VectorXi::Zero(4)};
   quadmesh::QuadMesh m = subdivide::test::grid(3);
   m.V.row(1) << 0.7, 0, 0;  // unevenly spaced, but every chord lies on its side
   const quadmesh::QuadMesh start = m;

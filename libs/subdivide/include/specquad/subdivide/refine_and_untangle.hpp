@@ -3,20 +3,24 @@
 // untangling, in whichever of two orders gives the better mesh, and the curve vertices' slides
 // along their curves.
 
+#include "specquad/subdivide/align_curve_vertices.hpp"
 #include "specquad/subdivide/balance_curve_chords.hpp"
 #include "specquad/subdivide/untangle.hpp"
 
 namespace specquad::subdivide {
 
 struct RefineOptions {
-  int levels = 0;              ///< Catmull-Clark levels
-  int max_sweeps = 20;         ///< untangle's sweeps per pass; 0: no untangling
+  int levels = 0;            ///< Catmull-Clark levels
+  int max_sweeps = 20;       ///< untangle's sweeps per pass; 0: no untangling
+  bool align_curves = true;  ///< slide curve vertices onto the curves' bends (align_curve_vertices)
   bool balance_chords = true;  ///< slide curve vertices along their curves (balance_curve_chords)
   double chord_quality = 0.5;  ///< balance_curve_chords' min_quality
+  double align_quality = 0.7;  ///< align_curve_vertices' min_quality
 };
 
 struct RefinedMesh {
   quadmesh::QuadMesh mesh;
+  CurveAlignment alignment;        ///< curve vertices slid onto the curves' bends (finest level)
   ChordBalance chords;             ///< curve vertices slid along their curves (finest level)
   UntangleResult untangled;        ///< the final untangling
   double projection_move = 0.0;    ///< largest move of a new vertex onto the input
@@ -24,7 +28,8 @@ struct RefinedMesh {
 };
 
 /// `o.levels` Catmull-Clark levels of `coarse` (each projected onto `target`), then untangle(...,
-/// 0.3, o.max_sweeps), then (with o.balance_chords) balance_curve_chords(..., o.chord_quality).
+/// 0.3, o.max_sweeps), then (with o.balance_chords) balance_curve_chords(..., o.chord_quality) and
+/// (with o.align_curves) align_curve_vertices(..., o.align_quality).
 /// With levels > 0 and max_sweeps > 0 this is done twice from the same start: untangling before
 /// every level as well, and only at the end. Untangling the coarse mesh first opens cells
 /// squeezed at corners that the finer mesh inherits (beetle at one level: worst scaled Jacobian
