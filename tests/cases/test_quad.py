@@ -133,17 +133,22 @@ def case_beetle_close_features_dropped():
     check_curve_alignment(out, r, "beetle")
 
 
+def subdivide_variant(out, name, *args):
+    """subdivide and mesh-report again on out/param with extra options, into out/name: the
+    report's metrics and the quad manifest's."""
+    off = out / name
+    run("subdivide", "--in", out / "param", "--out", off / "quad", *args)
+    run("mesh-report", "--in", off / "quad", "--out", off / "report.json", "--quiet")
+    return metrics_report(off), metrics(off / "quad")
+
+
 def check_curve_alignment(out, r, model):
     """Curve vertices slide onto the bends of their curves where that puts more curve length on
     the quad edges (beetle: 0.554 -> 0.626 of the curve length). Against --no-curve-align on the
     same param state: mesh-report's feature alignment rises, while the largest chord gap, the
     Hausdorff distance and the worst quad stay."""
     q = metrics(out / "quad")
-    off = out / "unaligned"
-    run("subdivide", "--in", out / "param", "--out", off / "quad", "--no-curve-align")
-    run("mesh-report", "--in", off / "quad", "--out", off / "report.json", "--quiet")
-    before = metrics_report(off)
-    q_off = metrics(off / "quad")
+    before, q_off = subdivide_variant(out, "unaligned", "--no-curve-align")
     print(f"{model}: {q['n_alignment_slides']} alignment slides; own-chord alignment "
           f"{q['curve_alignment_before_slides']:.3f} -> {q['curve_alignment']:.3f}, feature alignment "
           f"{before['feature_alignment_fraction']:.3f} -> {r['feature_alignment_fraction']:.3f}, "
@@ -169,11 +174,7 @@ def check_chord_balance(out, r, model):
     between two holes held the Hausdorff distance). Against --no-chord-balance on the same param
     state: the largest chord gap and the Hausdorff distance fall, the worst quad stays."""
     q = metrics(out / "quad")
-    off = out / "unbalanced"
-    run("subdivide", "--in", out / "param", "--out", off / "quad", "--no-chord-balance")
-    run("mesh-report", "--in", off / "quad", "--out", off / "report.json", "--quiet")
-    before = metrics_report(off)
-    q_off = metrics(off / "quad")
+    before, q_off = subdivide_variant(out, "unbalanced", "--no-chord-balance")
     print(f"{model}: {q['n_chord_slides']} chord slides; largest chord gap "
           f"{q['curve_chord_gap_max_before_slides']:.4g} -> {q['curve_chord_gap_max']:.4g}, "
           f"Hausdorff {before['hausdorff_fraction_of_diagonal']:.4f} -> "

@@ -256,19 +256,16 @@ CurveAlignment align_curve_vertices(const ProjectionTarget& target, quadmesh::Qu
   r.aligned_before = r.aligned_after = curve_alignment(target, m);
   const std::vector<Polyline> curves = detail::curve_polylines(target);
   const std::vector<std::array<int, 2>> nb = detail::curve_neighbours(m);
-  std::vector<char> corner(m.V.rows(), 0), pinned(m.V.rows(), 0);
-  for (int c : m.corners) corner[c] = 1;
-  std::vector<std::vector<int>> quads(m.V.rows());
-  for (Eigen::Index q = 0; q < m.Q.rows(); ++q)
-    for (int k = 0; k < 4; ++k) quads[m.Q(q, k)].push_back(static_cast<int>(q));
+  const detail::VertexNeighbourhoods around = detail::vertex_neighbourhoods(m);
+  std::vector<char> pinned(m.V.rows(), 0);
   for (int round = 0; round < max_rounds; ++round) {
     int moved = 0;
-    for (const Chain& chain : curve_chains(m, curves, nb, corner)) {
+    for (const Chain& chain : curve_chains(m, curves, nb, around.corner)) {
       const Polyline& pl = curves[chain.curve];
       const std::vector<double> t = best_positions(pl, chain, pinned);
       for (std::size_t i = 1; i + 1 < chain.v.size(); ++i) {
         if (t[i] == chain.t[i]) continue;
-        detail::CurveSlide slide(target, m, quads, corner, chain.v[i], min_quality);
+        detail::CurveSlide slide(target, m, around, chain.v[i], min_quality);
         const Eigen::Vector3d x = detail::point_at(pl, t[i]);
         if (slide.place(x, 0.0) || slide.place(x, kFollow)) {
           slide.keep();

@@ -78,11 +78,8 @@ ChordBalance balance_curve_chords(const ProjectionTarget& target, quadmesh::Quad
   r.max_gap_before = r.max_gap_after = max_curve_chord_gap(target, m);
   const std::vector<Polyline> curves = curve_polylines(target);
   const std::vector<std::array<int, 2>> nb = curve_neighbours(m);
-  std::vector<char> corner(m.V.rows(), 0);
-  for (int c : m.corners) corner[c] = 1;
-  std::vector<std::vector<int>> quads(m.V.rows());
-  for (Eigen::Index q = 0; q < m.Q.rows(); ++q)
-    for (int k = 0; k < 4; ++k) quads[m.Q(q, k)].push_back(static_cast<int>(q));
+  const detail::VertexNeighbourhoods around = detail::vertex_neighbourhoods(m);
+  const std::vector<char>& corner = around.corner;
   for (int sweep = 0; sweep < max_sweeps; ++sweep) {
     int moved = 0;
     for (Eigen::Index v = 0; v < m.V.rows(); ++v) {
@@ -98,7 +95,7 @@ ChordBalance balance_curve_chords(const ProjectionTarget& target, quadmesh::Quad
       const Eigen::Vector3d old = m.V.row(v);
       // v's interior edge neighbours may follow it half-way (projected onto the surface), so
       // that its quads are sheared less.
-      detail::CurveSlide slide(target, m, quads, corner, static_cast<int>(v), min_quality);
+      detail::CurveSlide slide(target, m, around, static_cast<int>(v), min_quality);
       double t = sp.tv, best = cost(t);
       const double width = sp.tb - sp.ta;
       const double enough = kGapTolerance * 0.5 *

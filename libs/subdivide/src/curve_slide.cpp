@@ -22,10 +22,20 @@ void sort_unique(std::vector<int>& x) {
 
 }  // namespace
 
+VertexNeighbourhoods vertex_neighbourhoods(const quadmesh::QuadMesh& m) {
+  VertexNeighbourhoods n{std::vector<char>(m.V.rows(), 0),
+                         std::vector<std::vector<int>>(m.V.rows())};
+  for (int c : m.corners) n.corner[c] = 1;
+  for (Eigen::Index q = 0; q < m.Q.rows(); ++q)
+    for (int k = 0; k < 4; ++k) n.quads[m.Q(q, k)].push_back(static_cast<int>(q));
+  return n;
+}
+
 CurveSlide::CurveSlide(const ProjectionTarget& target, quadmesh::QuadMesh& m,
-                       const std::vector<std::vector<int>>& vertex_quads,
-                       const std::vector<char>& corner, int v, double min_quality)
-    : target_(target), m_(m), v_(v), min_quality_(min_quality), judged_(vertex_quads[v]) {
+                       const VertexNeighbourhoods& around, int v, double min_quality)
+    : target_(target), m_(m), v_(v), min_quality_(min_quality), judged_(around.quads[v]) {
+  const std::vector<std::vector<int>>& vertex_quads = around.quads;
+  const std::vector<char>& corner = around.corner;
   for (int q : vertex_quads[v])
     for (int k = 0; k < 4; ++k) {
       const int w = m.Q(q, k);

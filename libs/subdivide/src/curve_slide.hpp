@@ -10,16 +10,24 @@
 
 namespace specquad::subdivide::detail {
 
+/// Per vertex of a quad mesh: whether it is a corner, and the quads around it.
+struct VertexNeighbourhoods {
+  std::vector<char> corner;
+  std::vector<std::vector<int>> quads;
+};
+
+/// The corners and vertex quads of `m`.
+VertexNeighbourhoods vertex_neighbourhoods(const quadmesh::QuadMesh& m);
+
 /// Trial placements of curve vertex v, alone or with its interior edge neighbours (the
 /// followers: not on a curve, not corners) following part of the way. Every quad around v or a
 /// follower is judged against its scaled Jacobian when the slide began.
 class CurveSlide {
  public:
-  /// `vertex_quads[u]`: the quads around vertex u; `corner[u]` nonzero at corners. The mesh is
-  /// held by reference and changed by place() and restore_kept().
+  /// `around`: vertex_neighbourhoods(m). The mesh is held by reference and changed by place()
+  /// and restore_kept().
   CurveSlide(const ProjectionTarget& target, quadmesh::QuadMesh& m,
-             const std::vector<std::vector<int>>& vertex_quads, const std::vector<char>& corner,
-             int v, double min_quality);
+             const VertexNeighbourhoods& around, int v, double min_quality);
 
   /// Puts v at x (a point of its curve) and each follower at the surface point closest to its
   /// start plus `drag` times v's move (drag 0: followers stay). True if no judged quad became

@@ -4,7 +4,12 @@
 #include <array>
 #include <vector>
 
+#include <algorithm>
+
 #include "specquad/quadmesh/quad_mesh.hpp"
+#include "specquad/spatial/closest_point.hpp"
+#include "specquad/subdivide/catmull_clark.hpp"
+#include "specquad/subdivide/untangle.hpp"
 
 namespace specquad::subdivide::test {
 
@@ -40,22 +45,52 @@ inline quadmesh::QuadMesh grid(int n) {
 }
 
 /// The square [0, 3]^2 in the plane z = 0 as two triangles, with its four sides as one closed
-/// curve: the surface under grid(3).
-struct SquareSurface {
-  Eigen::MatrixXd V;
-  Eigen::MatrixXi F;
-  Eigen::MatrixXi sides;  ///< curve edges (curve 0)
+/// curve (curve 0): the surface under grid(3), ready to project onto.
+struct SquareTarget {
+  spatial::TriangleQuery surface;
+  ProjectionTarget target;
+  SquareTarget()
+      : surface((Eigen::MatrixXd(4, 3) << 0, 0, 0, 3, 0, 0, 3, 3, 0, 0, 3, 0).finished(),
+                (Eigen::MatrixXi(2, 3) << 0, 1, 2, 0, 2, 3).finished()),
+        target{&surface, (Eigen::MatrixXi(4, 2) << 0, 1, 1, 2, 2, 3, 3, 0).finished(),
+               Eigen::VectorXi::Zero(4)} {}
+  SquareTarget(const SquareTarget&) = delete;
+  SquareTarget& operator=(const SquareTarget&) = delete;
 };
 
-inline SquareSurface square_surface() {
-  SquareSurface s;
-  s.V.resize(4, 3);
-  s.V << 0, 0, 0, 3, 0, 0, 3, 3, 0, 0, 3, 0;
-  s.F.resize(2, 3);
-  s.F << 0, 1, 2, 0, 2, 3;
-  s.sides.resize(4, 2);
-  s.sides << 0, 1, 1, 2, 2, 3, 3, 0;
+/// A strip of three quads (k, k+1, k+5, k+4), k = 0..2, at the rows of `V` (8 x 3): vertices 0..3
+/// run along curve 0 (a boundary), 4..7 opposite them; corners 0, 3, 4, 7.
+inline quadmesh::QuadMesh three_quad_strip(const Eigen::MatrixXd& V) {
+  quadmesh::QuadMesh m;
+  m.V = V;
+  m.Q.resize(3, 4);
+  for (int k = 0; k < 3; ++k) m.Q.row(k) << k, k + 1, k + 5, k + 4;
+  m.curve_edges.resize(3, 2);
+  m.curve_edges << 0, 1, 1, 2, 2, 3;
+  m.curve_edge_curve = Eigen::VectorXi::Zero(3);
+  m.curve_kind = {quadmesh::CurveKind::Boundary};
+  m.corners.resize(4);
+  m.corners << 0, 3, 4, 7;
+  m.vertex_curve = Eigen::VectorXi::Constant(8, -1);
+  m.vertex_curve.head(4).setZero();
+  return m;
+}
+
+/// The scaled Jacobians of every quad of m.
+inline std::vector<double> quad_qualities(const quadmesh::QuadMesh& m) {
+  std::vector<double> s;
+  for (Eigen::Index q = 0; q < m.Q.rows(); ++q)
+    s.push_back(scaled_jacobian(m, static_cast<int>(q)));
   return s;
+}
+
+/// Whether every quad of m keeps a scaled Jacobian of at least min(before[q], floor).
+inline bool keeps_quality(const quadmesh::QuadMesh& m, const std::vector<double>& before,
+                          double floor) {
+  const std::vector<double> now = quad_qualities(m);
+  for (std::size_t q = 0; q < now.size(); ++q)
+    if (now[q] < std::min(before[q], floor) - 1e-12) return false;
+  return true;
 }
 
 }  // namespace specquad::subdivide::test

@@ -36,22 +36,11 @@ TEST_CASE("align_curve_vertices moves a curve vertex onto the bend its chord cut
   const subdivide::ProjectionTarget t{&surface, s.bottom, Eigen::VectorXi::Zero(2)};
   // Three quads on the bent bottom (vertices 0..3) below y = 2 (4..7). Vertex 1 lies 0.3 short
   // of the bend, so the chord 1-2 cuts it; the others' chords lie on the curve.
-  quadmesh::QuadMesh m;
-  m.V.resize(8, 3);
-  m.V << 0, 0, 0, 1.7, 0, 0, 2.8, 0.28, 0, 4, 0.7, 0,  //
+  Eigen::MatrixXd V(8, 3);
+  V << 0, 0, 0, 1.7, 0, 0, 2.8, 0.28, 0, 4, 0.7, 0,  //
       0, 2, 0, 1.33, 2, 0, 2.67, 2, 0, 4, 2, 0;
-  m.Q.resize(3, 4);
-  for (int k = 0; k < 3; ++k) m.Q.row(k) << k, k + 1, k + 5, k + 4;  // counter-clockwise
-  m.curve_edges.resize(3, 2);
-  m.curve_edges << 0, 1, 1, 2, 2, 3;
-  m.curve_edge_curve = Eigen::VectorXi::Zero(3);
-  m.curve_kind = {quadmesh::CurveKind::Boundary};
-  m.corners.resize(4);
-  m.corners << 0, 3, 4, 7;
-  m.vertex_curve = Eigen::VectorXi::Constant(8, -1);
-  m.vertex_curve.head(4).setZero();
-  std::vector<double> before;
-  for (int q = 0; q < 3; ++q) before.push_back(subdivide::scaled_jacobian(m, q));
+  quadmesh::QuadMesh m = subdivide::test::three_quad_strip(V);
+  const std::vector<double> before = subdivide::test::quad_qualities(m);
   const quadmesh::QuadMesh start = m;
 
   const double aligned_before = subdivide::curve_alignment(t, m);
@@ -65,19 +54,17 @@ TEST_CASE("align_curve_vertices moves a curve vertex onto the bend its chord cut
   CHECK(r.aligned_after == Approx(1.0));
   CHECK(r.aligned_after == Approx(subdivide::curve_alignment(t, m)));
   for (int c : m.corners) CHECK(m.V.row(c) == start.V.row(c));
-  for (int q = 0; q < 3; ++q)
-    CHECK(subdivide::scaled_jacobian(m, q) >= std::min(before[q], 0.7) - 1e-12);
+  CHECK(subdivide::test::keeps_quality(m, before, 0.7));
 
   // min_quality 1: the move is kept only if no quad gets worse at all.
   quadmesh::QuadMesh strict = start;
   subdivide::align_curve_vertices(t, strict, 1.0);
-  for (int q = 0; q < 3; ++q) CHECK(subdivide::scaled_jacobian(strict, q) >= before[q] - 1e-12);
+  CHECK(subdivide::test::keeps_quality(strict, before, 1.0));
 }
 
 TEST_CASE("align_curve_vertices leaves curves that lie on their edges alone", "[subdivide]") {
-  const subdivide::test::SquareSurface sq = subdivide::test::square_surface();
-  const spatial::TriangleQuery surface(sq.V, sq.F);
-  const subdivide::ProjectionTarget t{&surface, sq.sides, Eigen::VectorXi::Zero(4)};
+  const subdivide::test::SquareTarget square;
+  const subdivide::ProjectionTarget& t = square.target;
   quadmesh::QuadMesh m = subdivide::test::grid(3);
   m.V.row(1) << 0.7, 0, 0;  // unevenly spaced, but every chord lies on its side
   const quadmesh::QuadMesh start = m;
@@ -91,9 +78,8 @@ TEST_CASE("align_curve_vertices aligns a closed curve without corners", "[subdiv
   // grid(3) with its corner marks dropped: the square's boundary is one loop of sliding
   // vertices. Vertex 3 sits 0.2 short of the square's corner (3, 0), so its chord up the right
   // side cuts the corner.
-  const subdivide::test::SquareSurface sq = subdivide::test::square_surface();
-  const spatial::TriangleQuery surface(sq.V, sq.F);
-  const subdivide::ProjectionTarget t{&surface, sq.sides, Eigen::VectorXi::Zero(4)};
+  const subdivide::test::SquareTarget square;
+  const subdivide::ProjectionTarget& t = square.target;
   quadmesh::QuadMesh m = subdivide::test::grid(3);
   m.corners.resize(0);
   m.V.row(3) << 2.8, 0, 0;

@@ -48,23 +48,11 @@ TEST_CASE("balance_curve_chords spreads curve vertices along a bend and keeps qu
   const subdivide::ProjectionTarget t{&surface, d.arc, Eigen::VectorXi::Zero(d.arc.rows())};
   // A strip of three quads between the arc (outer vertices 0..3) and radius 0.6 (4..7); the arc's
   // vertices crowd at its start, so the last chord spans 60 of its 90 degrees.
-  quadmesh::QuadMesh m;
-  m.V.resize(8, 3);
+  Eigen::MatrixXd V(8, 3);
   const double outer[4] = {0, 12, 30, 90}, inner[4] = {0, 30, 60, 90};
-  for (int k = 0; k < 4; ++k)
-    m.V.row(k) = polar(1.0, outer[k]), m.V.row(4 + k) = polar(0.6, inner[k]);
-  m.Q.resize(3, 4);
-  for (int k = 0; k < 3; ++k) m.Q.row(k) << 4 + k, k, k + 1, 5 + k;  // counter-clockwise from +z
-  m.curve_edges.resize(3, 2);
-  m.curve_edges << 0, 1, 1, 2, 2, 3;
-  m.curve_edge_curve = Eigen::VectorXi::Zero(3);
-  m.curve_kind = {quadmesh::CurveKind::Boundary};
-  m.corners.resize(4);
-  m.corners << 0, 3, 4, 7;
-  m.vertex_curve = Eigen::VectorXi::Constant(8, -1);
-  m.vertex_curve.head(4).setZero();
-  std::vector<double> before;
-  for (int q = 0; q < 3; ++q) before.push_back(subdivide::scaled_jacobian(m, q));
+  for (int k = 0; k < 4; ++k) V.row(k) = polar(1.0, outer[k]), V.row(4 + k) = polar(0.6, inner[k]);
+  quadmesh::QuadMesh m = subdivide::test::three_quad_strip(V);
+  const std::vector<double> before = subdivide::test::quad_qualities(m);
   const quadmesh::QuadMesh start = m;
 
   const subdivide::ChordBalance r = subdivide::balance_curve_chords(t, m, 0.5);
@@ -75,20 +63,18 @@ TEST_CASE("balance_curve_chords spreads curve vertices along a bend and keeps qu
   CHECK(r.max_gap_after == Approx(subdivide::max_curve_chord_gap(t, m)));
   for (int v : {1, 2}) CHECK(std::abs(m.V.row(v).norm() - 1) < 1e-3);  // on the arc
   for (int c : m.corners) CHECK(m.V.row(c) == start.V.row(c));
-  for (int q = 0; q < 3; ++q)
-    CHECK(subdivide::scaled_jacobian(m, q) >= std::min(before[q], 0.5) - 1e-12);
+  CHECK(subdivide::test::keeps_quality(m, before, 0.5));
 
   // min_quality 1: no quad may get worse at all.
   quadmesh::QuadMesh strict = start;
   subdivide::balance_curve_chords(t, strict, 1.0);
-  for (int q = 0; q < 3; ++q) CHECK(subdivide::scaled_jacobian(strict, q) >= before[q] - 1e-12);
+  CHECK(subdivide::test::keeps_quality(strict, before, 1.0));
 }
 
 TEST_CASE("balance_curve_chords leaves straight curves alone", "[subdivide]") {
-  const subdivide::test::SquareSurface sq = subdivide::test::square_surface();
-  const spatial::TriangleQuery surface(sq.V, sq.F);
   // One closed curve round the square (its corners are the grid's corners).
-  const subdivide::ProjectionTarget t{&surface, sq.sides, Eigen::VectorXi::Zero(4)};
+  const subdivide::test::SquareTarget square;
+  const subdivide::ProjectionTarget& t = square.target;
   quadmesh::QuadMesh m = subdivide::test::grid(3);
   m.V.row(1) << 0.7, 0, 0;  // unevenly spaced, but every chord lies on its side
   const quadmesh::QuadMesh start = m;
