@@ -167,9 +167,12 @@ std::vector<double> vertices_between(const Polyline& pl, double lo, double hi) {
   const double L = pl.length();
   const int first_lap = pl.closed ? static_cast<int>(std::floor(lo / L)) : 0;
   const int last_lap = pl.closed ? static_cast<int>(std::floor(hi / L)) : 0;
-  for (int lap = first_lap; lap <= last_lap; ++lap)
-    for (double s : pl.s)
-      if (s + lap * L > lo && s + lap * L < hi) out.push_back(s + lap * L);
+  for (int lap = first_lap; lap <= last_lap; ++lap) {
+    const double offset = lap * L;
+    auto it = std::upper_bound(pl.s.begin(), pl.s.end(), lo - offset);
+    for (; it != pl.s.end() && *it + offset < hi; ++it)
+      if (*it + offset > lo) out.push_back(*it + offset);
+  }
   return out;
 }
 
