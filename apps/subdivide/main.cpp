@@ -132,7 +132,8 @@ void run(const Options& o, const std::string& command) {
   timer.start("doublets");
   const subdivide::DoubletRemoval doublets = remove_layout_doublets(o, n, m, points);
   double projection_move = 0.0;
-  subdivide::UntangleResult untangled;
+  subdivide::UntangleResult untangled, settled;
+  subdivide::MeshQuality final_quality;
   bool untangled_between = false;
   subdivide::ChordBalance chords;
   subdivide::CurveAlignment alignment;
@@ -146,6 +147,8 @@ void run(const Options& o, const std::string& command) {
                                        {o.levels, o.untangle ? 20 : 0, o.curve_align,
                                         o.chord_balance, o.chord_quality, o.align_quality});
     m = std::move(refined.mesh);
+    final_quality = subdivide::mesh_quality(m);
+    settled = refined.settled;
     projection_move = std::max(projection_move, refined.projection_move);
     untangled = refined.untangled;
     untangled_between = refined.untangled_between;
@@ -184,10 +187,11 @@ void run(const Options& o, const std::string& command) {
   mt["n_doublets_kept"] = doublets.n_kept;
   mt["untangle_moves"] = untangled.n_moves;
   mt["min_scaled_jacobian_before_untangle"] = untangled.min_before;
-  mt["min_scaled_jacobian"] = untangled.min_after;
+  mt["min_scaled_jacobian"] = final_quality.worst;  // of the final mesh
   mt["n_inverted_before_untangle"] = untangled.n_inverted_before;
-  mt["n_inverted"] = untangled.n_inverted_after;
+  mt["n_inverted"] = final_quality.n_inverted;
   mt["n_patches_optimised"] = untangled.n_patches;
+  mt["untangle_moves_curves_held"] = settled.n_moves;
   mt["untangled_between_levels"] = untangled_between;
   // The chord gaps in input units (the normalising map is a similarity).
   const double to_input_scale = ctx.to_input.block<3, 1>(0, 0).norm();

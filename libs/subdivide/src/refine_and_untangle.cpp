@@ -12,7 +12,7 @@ constexpr double kWorstMargin = 0.01;
 
 RefinedMesh refine(const ProjectionTarget& target, const quadmesh::QuadMesh& coarse,
                    const RefineOptions& o, bool untangle_between) {
-  RefinedMesh r{coarse, {}, {}, {}, 0.0, untangle_between};
+  RefinedMesh r{coarse, {}, {}, {}, {}, 0.0, untangle_between};
   for (int level = 0; level < o.levels; ++level) {
     if (untangle_between) untangle(target, r.mesh, 0.3, o.max_sweeps);
     r.mesh = catmull_clark(r.mesh);
@@ -29,6 +29,7 @@ RefinedMesh refine(const ProjectionTarget& target, const quadmesh::QuadMesh& coa
   } else {
     r.alignment.aligned_before = r.alignment.aligned_after = curve_alignment(target, r.mesh);
   }
+  if (o.max_sweeps > 0) r.settled = untangle_with_curves_held(target, r.mesh, 0.3, o.max_sweeps);
   return r;
 }
 

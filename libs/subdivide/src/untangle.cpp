@@ -380,4 +380,20 @@ UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m, d
   return r;
 }
 
+UntangleResult untangle_with_curves_held(const ProjectionTarget& target, quadmesh::QuadMesh& m,
+                                         double threshold, int max_sweeps) {
+  // The curve vertices join the corners, which untangle never moves.
+  quadmesh::QuadMesh held = m;
+  std::vector<int> fixed(m.corners.data(), m.corners.data() + m.corners.size());
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v)
+    if (m.vertex_curve(v) >= 0) fixed.push_back(static_cast<int>(v));
+  std::sort(fixed.begin(), fixed.end());
+  fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
+  held.corners =
+      Eigen::Map<const Eigen::VectorXi>(fixed.data(), static_cast<Eigen::Index>(fixed.size()));
+  const UntangleResult r = untangle(target, held, threshold, max_sweeps);
+  m.V = held.V;
+  return r;
+}
+
 }  // namespace specquad::subdivide

@@ -194,12 +194,36 @@ TEST_CASE("refine_and_untangle keeps the better of untangling between levels and
   CHECK(q.worst >= q_end.worst - 0.01);
   CHECK(q.n_inverted == 0);
   CHECK(r.untangled.n_inverted_after == q.n_inverted);
-  // Level 0: untangling once, as untangle itself.
+  // Level 0: untangle, then (no curve vertex to slide here) untangle with the curves held.
   quadmesh::QuadMesh once = m;
   subdivide::untangle(t, once);
+  subdivide::untangle_with_curves_held(t, once);
   const subdivide::RefinedMesh r0 = subdivide::refine_and_untangle(t, m, {0, 20});
   CHECK(r0.mesh.V == once.V);
   CHECK_FALSE(r0.untangled_between);
+}
+
+TEST_CASE("untangle_with_curves_held moves only interior vertices", "[subdivide]") {
+  const subdivide::test::SquareTarget square;  // the square's sides are curve 0, as grid(3)'s
+  const subdivide::ProjectionTarget& t = square.target;
+  quadmesh::QuadMesh m = grid(3);  // its boundary is curve 0
+  m.V.row(1) << 1.9, 0.0, 0.0;     // a boundary vertex slid along its side, next to (2, 0)
+  m.V.row(5) << 1.8, 1.7, 0.0;     // and an interior one pulled towards (2, 2)
+  const quadmesh::QuadMesh start = m;
+  const subdivide::MeshQuality before = subdivide::mesh_quality(m);
+  const subdivide::UntangleResult r = subdivide::untangle_with_curves_held(t, m);
+  const subdivide::MeshQuality after = subdivide::mesh_quality(m);
+  INFO("worst scaled Jacobian " << before.worst << " -> " << after.worst);
+  CHECK(r.n_moves > 0);
+  CHECK(after.worst > before.worst + 0.1);
+  for (Eigen::Index v = 0; v < m.V.rows(); ++v)
+    if (m.vertex_curve(v) >= 0) CHECK(m.V.row(v) == start.V.row(v));
+  CHECK(m.V.row(5) != start.V.row(5));
+  CHECK(m.corners == start.corners);
+  // Plain untangling moves the boundary vertex too.
+  quadmesh::QuadMesh free = start;
+  subdivide::untangle(t, free);
+  CHECK(free.V.row(1) != start.V.row(1));
 }
 
 TEST_CASE("untangle's third pass lifts quads that are fair but below 0.75", "[subdivide]") {

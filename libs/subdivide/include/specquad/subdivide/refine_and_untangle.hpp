@@ -22,14 +22,16 @@ struct RefinedMesh {
   quadmesh::QuadMesh mesh;
   CurveAlignment alignment;        ///< curve vertices slid onto the curves' bends (finest level)
   ChordBalance chords;             ///< curve vertices slid along their curves (finest level)
-  UntangleResult untangled;        ///< the final untangling
+  UntangleResult untangled;        ///< the untangling before the slides
+  UntangleResult settled;          ///< after them, curve vertices held (untangle_with_curves_held)
   double projection_move = 0.0;    ///< largest move of a new vertex onto the input
   bool untangled_between = false;  ///< whether the kept order untangled before every level
 };
 
 /// `o.levels` Catmull-Clark levels of `coarse` (each projected onto `target`), then untangle(...,
-/// 0.3, o.max_sweeps), then (with o.balance_chords) balance_curve_chords(..., o.chord_quality) and
-/// (with o.align_curves) align_curve_vertices(..., o.align_quality).
+/// 0.3, o.max_sweeps), then (with o.balance_chords) balance_curve_chords(..., o.chord_quality),
+/// (with o.align_curves) align_curve_vertices(..., o.align_quality) and (with max_sweeps > 0)
+/// untangle_with_curves_held(..., 0.3, o.max_sweeps).
 /// With levels > 0 and max_sweeps > 0 this is done twice from the same start: untangling before
 /// every level as well, and only at the end. Untangling the coarse mesh first opens cells
 /// squeezed at corners that the finer mesh inherits (beetle at one level: worst scaled Jacobian

@@ -56,4 +56,11 @@ int optimise_patches(const ProjectionTarget& target, quadmesh::QuadMesh& m, doub
 UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m,
                         double threshold = 0.3, int max_sweeps = 20);
 
+/// untangle(target, m, threshold, max_sweeps) with every curve vertex (vertex_curve >= 0) held in
+/// place like the corners: only interior vertices move. For after the curve vertices have slid
+/// to where they should be (balance_curve_chords, align_curve_vertices), to reshape the quads
+/// the slides sheared without undoing them.
+UntangleResult untangle_with_curves_held(const ProjectionTarget& target, quadmesh::QuadMesh& m,
+                                         double threshold = 0.3, int max_sweeps = 20);
+
 }  // namespace specquad::subdivide
