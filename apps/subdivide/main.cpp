@@ -209,6 +209,17 @@ void run(const Options& o, const std::string& command) {
 
 }  // namespace
 
+/// The option `name` for the quality floor of the slides of `slides` (a scaled Jacobian in [0, 1]).
+void add_slide_quality(CLI::App& app, const std::string& name, const std::string& slides,
+                       double& floor) {
+  app.add_option(name, floor,
+                 "A slide of " + slides +
+                     " is kept only if every quad it changes keeps a scaled Jacobian of at least "
+                     "min(its value before, this); 1: no quad gets worse")
+      ->capture_default_str()
+      ->check(cli::closed(0.0, 1.0, "scaled Jacobian"));
+}
+
 int main(int argc, char** argv) {
   CLI::App app{
       "subdivide: the final quad mesh from a param state, in the input's coordinates, as a "
@@ -256,16 +267,8 @@ int main(int argc, char** argv) {
                "neighbours, to lower the larger distance from the curve to its two edges "
                "(chords), where one exceeds 3% of the edges' length, down to 1%; its interior "
                "neighbours may follow half-way (default on)");
-  app.add_option("--chord-quality", o.chord_quality,
-                 "A slide of --chord-balance is kept only if every quad it changes keeps a scaled "
-                 "Jacobian of at least min(its value before, this); 1: no quad gets worse")
-      ->capture_default_str()
-      ->check(cli::closed(0.0, 1.0, "scaled Jacobian"));
-  app.add_option("--align-quality", o.align_quality,
-                 "A slide of --curve-align is kept only if every quad it changes keeps a scaled "
-                 "Jacobian of at least min(its value before, this); 1: no quad gets worse")
-      ->capture_default_str()
-      ->check(cli::closed(0.0, 1.0, "scaled Jacobian"));
+  add_slide_quality(app, "--chord-quality", "--chord-balance", o.chord_quality);
+  add_slide_quality(app, "--align-quality", "--curve-align", o.align_quality);
   add_common_options(app);
   return stage_main(app, argc, argv, [&] { run(o, command_line(argc, argv)); });
 }
