@@ -24,6 +24,8 @@ MIN_FEATURE_QUADS ?= 1
 # an angle corner must turn over this many local quad edges either side (0: every angle corner)
 CORNER_WINDOW ?= 0.5
 MIN_FEATURE_SEPARATION ?= 0.05
+# feature curves enclosing a region smaller than this many local quad areas are dropped
+MIN_REGION_QUADS ?= 0.5
 REFINE ?= auto
 REFINE_MU ?= 0.25
 REPAIR ?= 0
@@ -70,7 +72,8 @@ RENDER_VIEW ?= auto
 WAVE_ARGS := $(if $(strip $(LAMBDA)),--lambda $(LAMBDA),$(if $(strip $(QUADS)),--target-quads $(QUADS)))
 PREP_ARGS := --mesh $(INPUT) $(WAVE_ARGS) --density $(DENSITY) --feature-angle $(FEATURE_ANGLE) \
   --corner-angle $(CORNER_ANGLE) --min-fragment-length $(MIN_FRAGMENT) \
-  --min-feature-quads $(MIN_FEATURE_QUADS) --corner-window $(CORNER_WINDOW) --min-feature-separation $(MIN_FEATURE_SEPARATION) --refine $(REFINE) \
+  --min-feature-quads $(MIN_FEATURE_QUADS) --corner-window $(CORNER_WINDOW) --min-feature-separation $(MIN_FEATURE_SEPARATION) \
+  --min-region-quads $(MIN_REGION_QUADS) --refine $(REFINE) \
   --refine-mu $(REFINE_MU) $(if $(filter 1 yes true,$(REPAIR)),--repair) \
   $(if $(strip $(FEATURES)),--features $(FEATURES))
 
@@ -92,7 +95,7 @@ help:
 	@echo "Variables (current value):"
 	@echo "  MODEL=$(MODEL)  INPUT=$(INPUT)  OUT=$(OUT)"
 	@echo "  LAMBDA=$(LAMBDA)  QUADS=$(QUADS)  DENSITY=$(DENSITY)  FEATURES=$(FEATURES)"
-	@echo "  FEATURE_ANGLE=$(FEATURE_ANGLE)  CORNER_ANGLE=$(CORNER_ANGLE)  MIN_FRAGMENT=$(MIN_FRAGMENT)  MIN_FEATURE_QUADS=$(MIN_FEATURE_QUADS)  CORNER_WINDOW=$(CORNER_WINDOW)  MIN_FEATURE_SEPARATION=$(MIN_FEATURE_SEPARATION)"
+	@echo "  FEATURE_ANGLE=$(FEATURE_ANGLE)  CORNER_ANGLE=$(CORNER_ANGLE)  MIN_FRAGMENT=$(MIN_FRAGMENT)  MIN_FEATURE_QUADS=$(MIN_FEATURE_QUADS)  CORNER_WINDOW=$(CORNER_WINDOW)  MIN_FEATURE_SEPARATION=$(MIN_FEATURE_SEPARATION)  MIN_REGION_QUADS=$(MIN_REGION_QUADS)"
 	@echo "  STENCIL_CONDITION=$(STENCIL_CONDITION)  DEPENDENCE_TOL=$(DEPENDENCE_TOL)  CURVE_FIT_RADIUS=$(CURVE_FIT_RADIUS)  SOLVER=$(SOLVER)  QE_MODE=$(QE_MODE)  PERSISTENCE=$(PERSISTENCE)"
 	@echo "  REFINE=$(REFINE)  REFINE_MU=$(REFINE_MU)  REPAIR=$(REPAIR)  VIB_ITERS=$(VIB_ITERS)  VIB_OMEGA=$(VIB_OMEGA)  VIB_XI=$(VIB_XI)  VIB_STEP_TOL=$(VIB_STEP_TOL)  RELAX=$(RELAX)  SUBDIV=$(SUBDIV)  RESAMPLE=$(RESAMPLE)  UNTANGLE=$(UNTANGLE)  DOUBLETS=$(DOUBLETS)  PILLOW_ANGLE=$(PILLOW_ANGLE)  CHORDS=$(CHORDS)  CHORD_QUALITY=$(CHORD_QUALITY)  ALIGN=$(ALIGN)  ALIGN_QUALITY=$(ALIGN_QUALITY)  RENDER_UP=$(RENDER_UP)  RENDER_VIEW=$(RENDER_VIEW)"
 	@echo "Targets: all (default), $(STATE)/<stage> for stage in $(STAGES), test, build, deps, clean"

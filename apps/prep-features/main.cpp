@@ -48,6 +48,12 @@ void add_options(CLI::App& app, Paths& p, prep::PrepOptions& o) {
                  "curves along their whole length (a crease beside a boundary); 0 keeps them")
       ->capture_default_str()
       ->check(cli::closed(0.0, 10.0, "quad edges"));
+  app.add_option("--min-region-quads", o.min_region_quads,
+                 "Drop, one at a time (the shortest on its border), feature curves enclosing a "
+                 "region smaller than this many local quad areas (pi^2/(-lambda r)), which no quad "
+                 "fits; 0 keeps them")
+      ->capture_default_str()
+      ->check(cli::closed(0.0, 100.0, "quad areas"));
   app.add_option("--corner-window", o.corner_window,
                  "Keep an angle corner only if the curve turns by more than --corner-angle "
                  "between the points this many local quad edges before and after it, and no "
@@ -59,7 +65,9 @@ void add_options(CLI::App& app, Paths& p, prep::PrepOptions& o) {
                  "featuredist:ALPHA[,SIGMA] (r = 1 + ALPHA exp(-d/SIGMA), d the geodesic distance "
                  "to the nearest curve and SIGMA in normalised units, SIGMA default 0.1) | "
                  "sizing:PATH (target edge length h per vertex, r = 1/h^2; any unit, only ratios "
-                 "matter: r is scaled to min 1)")
+                 "matter: r is scaled to min 1) | curvature:ALPHA[,SIGMA] (r = 1 + ALPHA kappa, "
+                 "kappa the largest principal curvature in 1/normalised units averaged over "
+                 "SIGMA normalised units, default 0.05, away from the curves)")
       ->capture_default_str();
   app.add_option("--lambda", o.lambda,
                  "Wave number lambda (negative, on the normalised surface); quad edge ~ "

@@ -69,6 +69,7 @@ void fill_metrics(const PreparedSurface& s, Json& m) {
   m["removed_fragment_length"] = s.feature_report.removed_fragment_length;
   m["n_short_features_removed"] = s.prune_report.n_curves_removed;
   m["n_close_features_removed"] = s.close_report.n_curves_removed;
+  m["n_small_region_curves_removed"] = s.region_report.n_curves_removed;
   m["n_corners_thinned"] = s.corner_report.n_removed;
   m["short_feature_length_removed"] = s.prune_report.length_removed;
   m["lambda"] = s.lambda;
@@ -102,6 +103,7 @@ Json parameters_json(const PrepOptions& o, const std::string& mesh_path,
               {"min_fragment_length", o.min_fragment_length},
               {"min_feature_quads", o.min_feature_quads},
               {"min_feature_separation", o.min_feature_separation},
+              {"min_region_quads", o.min_region_quads},
               {"corner_window", o.corner_window},
               {"density", o.density},
               {"lambda", optional_number(o.lambda)},

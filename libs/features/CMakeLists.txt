@@ -3,6 +3,7 @@ add_library(specquad_features
   src/build_feature_graph.cpp
   src/read_feature_edges.cpp
   src/density.cpp
+  src/curvature.cpp
   src/geodesic_distance.cpp
   src/refine.cpp
   src/delaunay_flips.cpp

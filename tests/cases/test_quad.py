@@ -116,14 +116,18 @@ def case_fandisk_featuredist_targets():
 
 def case_beetle_close_features_dropped():
     """beetle at its example parameters: two creases running along a boundary a small fraction of
-    an element from it, and a short crease hugging the two it joins, are dropped by prep-features
-    (--min-feature-separation); they used to leave flat sliver quads (scaled Jacobian 0.000)."""
+    an element from it, and a short crease hugging the two it joins, are dropped by prep-features;
+    they used to leave flat sliver quads (scaled Jacobian 0.000). The two creases each close a
+    sliver region smaller than half a quad (--min-region-quads, which runs first); the bridge
+    runs within --min-feature-separation of the creases it joins."""
     out, r = quad_chain("beetle", *example_args("beetle"), tag="-close", vibration=True)
     prep = metrics(out / "prep")
-    print(f"beetle: {prep['n_close_features_removed']} close feature curves dropped; {r['n_quads']}"
+    print(f"beetle: {prep['n_small_region_curves_removed']} curves closing small regions and "
+          f"{prep['n_close_features_removed']} close feature curves dropped; {r['n_quads']}"
           f" quads, {r['n_inverted_quads']} inverted, min SJ {r['min_scaled_jacobian']:.3f}, p01 "
           f"{r['p01_scaled_jacobian']:.3f}, Hausdorff {r['hausdorff_fraction_of_diagonal']:.4f}")
-    expect_equal(prep["n_close_features_removed"], 3, "beetle: close feature curves dropped")
+    expect_equal(prep["n_small_region_curves_removed"], 2, "beetle: curves closing small regions")
+    expect_equal(prep["n_close_features_removed"], 1, "beetle: close feature curves dropped")
     expect(r["pure_quad"], "beetle: pure quad")
     expect_equal(r["n_inverted_quads"], 0, "beetle inverted quads")  # 3 before the MSC repairs
     expect(r["min_scaled_jacobian"] >= 0.15, f"beetle min scaled Jacobian {r['min_scaled_jacobian']}")
@@ -211,18 +215,25 @@ def case_bunny_holes_without_needle_fans():
 def case_rockerarm_runs_through_with_defaults():
     """A part whose creases end inside smooth blends, with every parameter at its default (what
     INPUT=any.obj does): short dangling curves are pruned, free curve ends are not forced minima,
-    and the layout is pure quad, so every stage runs through."""
+    and the layout is pure quad, so every stage runs through. Its noisy creases also enclose
+    regions of one to five triangles (a few hundredths of a quad's area), each of which was one
+    flat quad (scaled Jacobian 0.000); prep-features drops a curve of each (--min-region-quads), and
+    no quad is flat or inverted."""
     out, r = quad_chain("rockerarm", vibration=True)
     prep = metrics(out / "prep")
     msc = metrics(out / "msc")
     print(f"rockerarm: {prep['n_short_features_removed']} short curves pruned, "
+          f"{prep['n_small_region_curves_removed']} curves closing small regions dropped, "
           f"{msc['n_free_curve_ends']} free curve ends, {r['n_quads']} quads, "
-          f"{r['n_singularities']} singularities, {r['n_inverted_quads']} inverted, Hausdorff "
-          f"{r['hausdorff_fraction_of_diagonal']:.4f}")
+          f"{r['n_singularities']} singularities, {r['n_inverted_quads']} inverted, min SJ "
+          f"{r['min_scaled_jacobian']:.3f}, Hausdorff {r['hausdorff_fraction_of_diagonal']:.4f}")
     expect(prep["n_short_features_removed"] > 0, "rockerarm: no short feature curve pruned")
+    expect(prep["n_small_region_curves_removed"] > 0, "rockerarm: no small region opened")
     expect(msc["n_free_curve_ends"] > 0, "rockerarm: no free curve end")
     expect_equal(msc["n_cells"], msc["n_quad_cells"], "rockerarm: quad cells")
     expect(r["pure_quad"], "rockerarm: pure quad")
+    expect_equal(r["n_inverted_quads"], 0, "rockerarm inverted quads")
+    expect(r["min_scaled_jacobian"] >= 0.3, f"rockerarm min scaled Jacobian {r['min_scaled_jacobian']}")
     expect(r["hausdorff_fraction_of_diagonal"] < 0.05,
            f"rockerarm Hausdorff {r['hausdorff_fraction_of_diagonal']}")
     print(f"rockerarm: {msc['n_double_arcs']} double arcs repaired")
@@ -230,6 +241,19 @@ def case_rockerarm_runs_through_with_defaults():
     run("subdivide", "--in", out / "param", "--out", cc / "quad", "--levels", "1")
     run("mesh-report", "--in", cc / "quad", "--out", cc / "report.json", "--quiet")
     expect_equal(metrics_report(cc)["n_nonmanifold_edges"], 0, "rockerarm CC1: non-manifold edges")
+
+
+def case_rockerarm_small_regions_kept():
+    """rockerarm with its small curve-bounded regions kept (--min-region-quads 0, the layout before
+    that rule): each is one flat quad. Its layout also has the doublets and the corners wider than
+    a quad that subdivide repairs, which this case checks."""
+    out, r = quad_chain("rockerarm", "--min-region-quads", "0", tag="-regions", vibration=True)
+    print(f"rockerarm, small regions kept: {r['n_quads']} quads, min SJ "
+          f"{r['min_scaled_jacobian']:.3f}, Hausdorff {r['hausdorff_fraction_of_diagonal']:.4f}")
+    expect_equal(metrics(out / "prep")["n_small_region_curves_removed"], 0,
+                 "--min-region-quads 0: curves dropped")
+    expect(r["min_scaled_jacobian"] < 0.05, f"rockerarm min SJ {r['min_scaled_jacobian']} with "
+           "the small regions kept: the case no longer shows what the rule removes")
     check_doublets(out, r, "rockerarm")
     check_pillowed_corners(out, r, "rockerarm")
 
@@ -298,8 +322,11 @@ def check_pillowed_corners(out, r, model):
 def case_elephant_local_persistence():
     """An organic model at its defaults (its 30-degree creases are mesh noise). The QE's amplitude
     gathers in a few regions; persistence relative to the local amplitude keeps cells where f is
-    weak, the global rule (--global-persistence) leaves cells many wavelengths wide there."""
-    out, r = quad_chain("elephant", vibration=True)
+    weak, the global rule (--global-persistence) leaves cells many wavelengths wide there.
+    Its noise creases are kept here (--min-region-quads 0): they enclose regions of one or two
+    triangles, and without them nothing holds the trunk, a tube thinner than one element at this
+    quad count, which the layout then caps (13% of the diagonal; docs/DESIGN.md "Small regions")."""
+    out, r = quad_chain("elephant", "--min-region-quads", "0", vibration=True)
     expect(r["pure_quad"], "elephant: pure quad")
     h_local = r["hausdorff_fraction_of_diagonal"]
     g = harness.OUT / "elephant-global"

@@ -13,6 +13,7 @@
 
 #include "specquad/core/errors.hpp"
 #include "specquad/core/log.hpp"
+#include "specquad/features/curvature.hpp"
 #include "specquad/features/density.hpp"
 #include "specquad/mesh/edge_topology.hpp"
 #include "specquad/store/npy.hpp"
@@ -21,7 +22,8 @@ namespace specquad::features {
 namespace {
 
 const char* const kAcceptedForms =
-    "accepted forms: uniform, file:PATH, featuredist:ALPHA[,SIGMA], sizing:PATH";
+    "accepted forms: uniform, file:PATH, featuredist:ALPHA[,SIGMA], sizing:PATH, "
+    "curvature:ALPHA[,SIGMA]";
 
 /// Parses a whole string as a finite double.
 bool parse_double(const std::string& text, double& value) {
@@ -143,8 +145,10 @@ DensitySpec parse_density_spec(const std::string& spec) {
     if (arg.empty()) fail("PATH is missing");
     out.kind = kind == "file" ? DensitySpec::Kind::File : DensitySpec::Kind::Sizing;
     out.path = arg;
-  } else if (kind == "featuredist") {
-    out.kind = DensitySpec::Kind::FeatureDist;
+  } else if (kind == "featuredist" || kind == "curvature") {
+    out.kind =
+        kind == "featuredist" ? DensitySpec::Kind::FeatureDist : DensitySpec::Kind::Curvature;
+    if (kind == "curvature") out.sigma = kDefaultCurvatureSigma;
     const auto comma = arg.find(',');
     const std::string alpha = arg.substr(0, comma);
     if (!parse_double(alpha, out.alpha)) fail("ALPHA must be a number");
@@ -187,6 +191,9 @@ Eigen::VectorXd evaluate_density(const DensitySpec& spec, const Eigen::MatrixXd&
       break;
     case DensitySpec::Kind::FeatureDist:
       r = feature_distance_density(spec, V, F, features);
+      break;
+    case DensitySpec::Kind::Curvature:
+      r = curvature_density(V, F, features, spec.alpha, spec.sigma);
       break;
     case DensitySpec::Kind::Sizing: {
       const Eigen::VectorXd h = values_at_vertices(spec.path, input_vertex, n, n_input_vertices);

@@ -2,6 +2,7 @@
 
 #include "specquad/features/prune_features.hpp"
 
+#include "specquad/mesh/edge_topology.hpp"
 #include "specquad/spatial/closest_point.hpp"
 
 #include <algorithm>
@@ -176,6 +177,74 @@ FeatureGraph without_curves(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   return build_feature_graph(V, F, kept, kinds, {}, corner_angle_deg, smooth_vertices);
 }
 
+/// Region id of every face: faces joined across edges that are not curve edges, numbered in the
+/// order of their first face. `curve_of_edge` is per edge of `topo` (-1 off the curves).
+std::vector<int> curve_regions(const mesh::EdgeTopology& topo,
+                               const std::vector<int>& curve_of_edge, int n_faces, int& n_regions) {
+  std::vector<int> parent(static_cast<std::size_t>(n_faces));
+  std::iota(parent.begin(), parent.end(), 0);
+  for (Eigen::Index e = 0; e < topo.E.rows(); ++e)
+    if (!topo.is_boundary(static_cast<int>(e)) && curve_of_edge[e] < 0)
+      parent[find_root(parent, topo.EF(e, 0))] = find_root(parent, topo.EF(e, 1));
+  std::vector<int> id_of_root(static_cast<std::size_t>(n_faces), -1), region(parent.size());
+  n_regions = 0;
+  for (int f = 0; f < n_faces; ++f) {
+    int& id = id_of_root[find_root(parent, f)];
+    if (id < 0) id = n_regions++;
+    region[f] = id;
+  }
+  return region;
+}
+
+/// The curve to remove for the smallest region below its area threshold (prune_small_regions),
+/// or -1 if no such region has a removable curve on its border.
+int curve_closing_small_region(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                               const mesh::EdgeTopology& topo, const Eigen::VectorXd& face_area,
+                               const FeatureGraph& g, const Eigen::VectorXd& min_area,
+                               const EdgeSet& protected_edges) {
+  std::vector<int> curve_of_edge(static_cast<std::size_t>(topo.E.rows()), -1);
+  for (Eigen::Index k = 0; k < g.curve_edges.rows(); ++k) {
+    const int e = topo.find(g.curve_edges(k, 0), g.curve_edges(k, 1));
+    if (e >= 0) curve_of_edge[e] = g.edge_curve(k);
+  }
+  int n_regions = 0;
+  const int n_faces = static_cast<int>(F.rows());
+  const std::vector<int> region = curve_regions(topo, curve_of_edge, n_faces, n_regions);
+  // threshold: the sum of area times min_area, divided by the area below.
+  std::vector<double> area(n_regions, 0.0), threshold(n_regions, 0.0);
+  for (int f = 0; f < n_faces; ++f) {
+    area[region[f]] += face_area(f);
+    threshold[region[f]] +=
+        face_area(f) * (min_area(F(f, 0)) + min_area(F(f, 1)) + min_area(F(f, 2))) / 3.0;
+  }
+  std::vector<double> length(g.curves.size(), -1.0);  // of removable curves only
+  for (int c = 0; c < g.n_curves(); ++c)
+    if (removable(g, c, protected_edges)) length[c] = curve_length(V, g.curves[c]);
+  // Per region, its shortest removable curve with another region beyond it (ties: lower id).
+  std::vector<int> candidate(n_regions, -1);
+  auto offer = [&](int reg, int c) {
+    int& best = candidate[reg];
+    if (best < 0 || length[c] < length[best] || (length[c] == length[best] && c < best)) best = c;
+  };
+  for (Eigen::Index e = 0; e < topo.E.rows(); ++e) {
+    const int c = curve_of_edge[e];
+    if (c < 0 || length[c] < 0 || topo.is_boundary(static_cast<int>(e))) continue;
+    const int a = region[topo.EF(e, 0)], b = region[topo.EF(e, 1)];
+    if (a == b) continue;
+    offer(a, c);
+    offer(b, c);
+  }
+  int pick = -1;
+  double best_ratio = 1.0;
+  for (int reg = 0; reg < n_regions; ++reg) {
+    if (candidate[reg] < 0 || !(threshold[reg] > 0.0)) continue;
+    const double mean_threshold = threshold[reg] / area[reg];
+    const double ratio = area[reg] / mean_threshold;
+    if (ratio < best_ratio) best_ratio = ratio, pick = candidate[reg];
+  }
+  return pick;
+}
+
 EdgeSet edge_set(const std::vector<std::array<int, 2>>& edges) {
   EdgeSet out;
   for (const auto& [a, b] : edges) out.insert(ordered(a, b));
@@ -231,6 +300,27 @@ FeatureGraph prune_close_features(const Eigen::MatrixXd& V, const Eigen::MatrixX
                             if (c >= 0) remove[c] = 1;
                             return remove;
                           });
+}
+
+FeatureGraph prune_small_regions(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                                 const FeatureGraph& graph, const Eigen::VectorXd& min_area,
+                                 const std::vector<std::array<int, 2>>& protected_edges,
+                                 double corner_angle_deg, PruneReport* report,
+                                 const std::vector<int>& smooth_vertices) {
+  PruneReport local;
+  const EdgeSet protect = edge_set(protected_edges);
+  const bool active = min_area.size() == V.rows() && min_area.maxCoeff() > 0;
+  const mesh::EdgeTopology topo = mesh::edge_topology(F, static_cast<int>(V.rows()));
+  const Eigen::VectorXd face_area = mesh::face_areas(V, F);
+  return prune_until_done(
+      V, F, graph, corner_angle_deg, smooth_vertices, report ? *report : local,
+      [&](const FeatureGraph& g) {
+        std::vector<char> remove(g.curves.size(), 0);
+        const int c =
+            active ? curve_closing_small_region(V, F, topo, face_area, g, min_area, protect) : -1;
+        if (c >= 0) remove[c] = 1;
+        return remove;
+      });
 }
 
 }  // namespace specquad::features

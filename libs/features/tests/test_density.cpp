@@ -40,11 +40,12 @@ void write_npy_vector(const std::string& file, const std::string& descr, const s
 }
 
 const std::string kForms =
-    "accepted forms: uniform, file:PATH, featuredist:ALPHA[,SIGMA], sizing:PATH";
+    "accepted forms: uniform, file:PATH, featuredist:ALPHA[,SIGMA], sizing:PATH, "
+    "curvature:ALPHA[,SIGMA]";
 
 }  // namespace
 
-TEST_CASE("parse_density_spec accepts the four forms", "[features]") {
+TEST_CASE("parse_density_spec accepts the five forms", "[features]") {
   CHECK(parse_density_spec("uniform").kind == DensitySpec::Kind::Uniform);
   const auto file = parse_density_spec("file:r.txt");
   CHECK(file.kind == DensitySpec::Kind::File);
@@ -60,6 +61,11 @@ TEST_CASE("parse_density_spec accepts the four forms", "[features]") {
   CHECK(fd2.alpha == 2.5);
   CHECK(fd2.sigma == 0.25);
   CHECK(fd2.text == "featuredist:2.5,0.25");
+  const auto cv = parse_density_spec("curvature:2");
+  CHECK(cv.kind == DensitySpec::Kind::Curvature);
+  CHECK(cv.alpha == 2.0);
+  CHECK(cv.sigma == kDefaultCurvatureSigma);
+  CHECK(parse_density_spec("curvature:0.5,0.2").sigma == 0.2);
 }
 
 TEST_CASE("parse_density_spec rejects bad specs with the accepted forms", "[features]") {
@@ -71,6 +77,8 @@ TEST_CASE("parse_density_spec rejects bad specs with the accepted forms", "[feat
                     Catch::Contains("SIGMA must be a number"));
   CHECK_THROWS_WITH(parse_density_spec("featuredist:nan"),
                     Catch::Contains("ALPHA must be a number"));
+  CHECK_THROWS_WITH(parse_density_spec("curvature:-2"), Catch::Contains("ALPHA must be >= 0"));
+  CHECK_THROWS_WITH(parse_density_spec("curvature:1,-0.1"), Catch::Contains("SIGMA must be > 0"));
   CHECK_THROWS_WITH(parse_density_spec("file:"), Catch::Contains("PATH is missing"));
   CHECK_THROWS_WITH(parse_density_spec("uniform:2"), Catch::Contains("takes no argument"));
   CHECK_THROWS_WITH(parse_density_spec("gaussian:1"),

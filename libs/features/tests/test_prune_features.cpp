@@ -93,16 +93,14 @@ TEST_CASE("removing a branch can leave a new short dangling curve, which goes ne
 
 namespace {
 
-/// The 20 x 20 grid (edge 0.1) with its boundary and feature lines along the grid rows `rows`
-/// (y index j), each from x index i0 to i1.
-FeatureGraph grid_with_rows(const specquad::test::PlanarGrid& g, const std::vector<int>& rows,
-                            int i0, int i1) {
+/// The 20 x 20 grid (edge 0.1) with its boundary and the given feature edges (vertex pairs);
+/// angle corners above `corner_angle_deg`.
+FeatureGraph grid_with_features(const specquad::test::PlanarGrid& g,
+                                const std::vector<std::array<int, 2>>& feature,
+                                double corner_angle_deg = 40.0) {
   Eigen::MatrixXi boundary;
   std::vector<int> corners;
   specquad::test::grid_curves(g, boundary, corners);
-  std::vector<std::array<int, 2>> feature;
-  for (int j : rows)
-    for (int i = i0; i < i1; ++i) feature.push_back({g.index(i, j), g.index(i + 1, j)});
   Eigen::MatrixXi edges(boundary.rows() + static_cast<int>(feature.size()), 2);
   edges.topRows(boundary.rows()) = boundary;
   std::vector<CurveKind> kinds(boundary.rows(), CurveKind::Boundary);
@@ -110,7 +108,16 @@ FeatureGraph grid_with_rows(const specquad::test::PlanarGrid& g, const std::vect
     edges.row(boundary.rows() + static_cast<int>(k)) << feature[k][0], feature[k][1];
     kinds.push_back(CurveKind::Feature);
   }
-  return build_feature_graph(g.V, g.F, edges, kinds, {}, 40.0);
+  return build_feature_graph(g.V, g.F, edges, kinds, {}, corner_angle_deg);
+}
+
+/// The grid with feature lines along the grid rows `rows` (y index j), each from x index i0 to i1.
+FeatureGraph grid_with_rows(const specquad::test::PlanarGrid& g, const std::vector<int>& rows,
+                            int i0, int i1) {
+  std::vector<std::array<int, 2>> feature;
+  for (int j : rows)
+    for (int i = i0; i < i1; ++i) feature.push_back({g.index(i, j), g.index(i + 1, j)});
+  return grid_with_features(g, feature);
 }
 
 int feature_edges(const FeatureGraph& h) {
@@ -171,5 +178,64 @@ TEST_CASE("of two creases shadowing each other, one stays", "[features]") {
   // The same on a second call: the survivor has nothing left close to it.
   prune_close_features(g.V, g.F, out, Eigen::VectorXd::Constant(g.V.rows(), 0.15), {}, 40.0,
                        &report);
+  CHECK(report.n_curves_removed == 0);
+}
+
+namespace {
+
+/// The row y = 0 (j = 10) from i = 2 to 18, and a bump above it from i = 5 to 8 one row high:
+/// together they enclose a lens of three cells (area 0.03) between the straight piece i = 5..8
+/// (0.3 long) and the bump (0.5). Corner angle 100 degrees: only the two junctions are corners.
+std::vector<std::array<int, 2>> line_with_bump(const specquad::test::PlanarGrid& g) {
+  std::vector<std::array<int, 2>> feature;
+  for (int i = 2; i < 18; ++i) feature.push_back({g.index(i, 10), g.index(i + 1, 10)});
+  feature.push_back({g.index(5, 10), g.index(5, 11)});
+  for (int i = 5; i < 8; ++i) feature.push_back({g.index(i, 11), g.index(i + 1, 11)});
+  feature.push_back({g.index(8, 11), g.index(8, 10)});
+  return feature;
+}
+
+int feature_curves(const FeatureGraph& h) {
+  int n = 0;
+  for (int c = 0; c < h.n_curves(); ++c) n += h.curve_kind[c] == CurveKind::Feature;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("a lens smaller than the threshold loses its shorter side", "[features]") {
+  const auto g = specquad::test::planar_grid(20, 0.0);
+  const FeatureGraph graph = grid_with_features(g, line_with_bump(g), 100.0);
+  REQUIRE(feature_edges(graph) == 21);
+  REQUIRE(feature_curves(graph) == 4);
+  PruneReport report;
+  const FeatureGraph out = prune_small_regions(
+      g.V, g.F, graph, Eigen::VectorXd::Constant(g.V.rows(), 0.05), {}, 100.0, &report);
+  CHECK(report.n_curves_removed == 1);
+  CHECK(report.n_edges_removed == 3);
+  CHECK(report.length_removed == Approx(0.3));
+  CHECK(feature_edges(out) == 18);
+  CHECK(feature_curves(out) == 1);  // the line now runs over the bump, one curve from end to end
+  // A threshold below the lens's area keeps everything.
+  const FeatureGraph kept = prune_small_regions(
+      g.V, g.F, graph, Eigen::VectorXd::Constant(g.V.rows(), 0.02), {}, 100.0, &report);
+  CHECK(report.n_curves_removed == 0);
+  CHECK(kept.curve_edges == graph.curve_edges);
+}
+
+TEST_CASE("a protected side of a small lens stays and the other side goes", "[features]") {
+  const auto g = specquad::test::planar_grid(20, 0.0);
+  const FeatureGraph graph = grid_with_features(g, line_with_bump(g), 100.0);
+  const std::vector<std::array<int, 2>> user = {{g.index(6, 10), g.index(7, 10)}};
+  PruneReport report;
+  const FeatureGraph out = prune_small_regions(
+      g.V, g.F, graph, Eigen::VectorXd::Constant(g.V.rows(), 0.05), user, 100.0, &report);
+  CHECK(report.n_curves_removed == 1);
+  CHECK(report.length_removed == Approx(0.5));  // the bump
+  CHECK(feature_edges(out) == 16);
+  // Regions bounded only by the boundary (the whole square here) are never touched.
+  const FeatureGraph plain = grid_with_features(g, {});
+  prune_small_regions(g.V, g.F, plain, Eigen::VectorXd::Constant(g.V.rows(), 100.0), {}, 40.0,
+                      &report);
   CHECK(report.n_curves_removed == 0);
 }

@@ -103,6 +103,19 @@ void prune_close_features(const PrepOptions& o, const std::vector<std::array<int
   adopt_pruned(std::move(pruned), report, s.close_report, o, n_input_faces, s);
 }
 
+/// Drops feature curves that close regions smaller than --min-region-quads local quad areas
+/// (prune_features.hpp), then recomputes density and lambda if any went.
+void prune_small_regions(const PrepOptions& o, const std::vector<std::array<int, 2>>& user_edges,
+                         int n_input_faces, PreparedSurface& s) {
+  if (!(o.min_region_quads > 0)) return;
+  features::PruneReport report;
+  const Eigen::VectorXd quad_area = o.min_region_quads * local_quad_edges(1.0, s).array().square();
+  features::FeatureGraph pruned =
+      features::prune_small_regions(s.V, s.F, s.features, quad_area, user_edges, o.corner_angle,
+                                    &report, s.corner_report.removed);
+  adopt_pruned(std::move(pruned), report, s.region_report, o, n_input_faces, s);
+}
+
 /// Drops angle corners the element size cannot resolve (thin_corners.hpp); the window is
 /// --corner-window local quad edges.
 void thin_corners(const PrepOptions& o, PreparedSurface& s) {
@@ -170,6 +183,9 @@ void validate(const PrepOptions& o) {
   if (!(o.min_feature_separation >= 0.0 && o.min_feature_separation <= 10.0))
     throw InvalidInput("--min-feature-separation " + number(o.min_feature_separation) +
                        ": must be in [0, 10] quad edges (0 keeps every curve)");
+  if (!(o.min_region_quads >= 0.0 && o.min_region_quads <= 100.0))
+    throw InvalidInput("--min-region-quads " + number(o.min_region_quads) +
+                       ": must be in [0, 100] quad areas (0 keeps every curve)");
   if (!(o.corner_window >= 0.0 && o.corner_window <= 10.0))
     throw InvalidInput("--corner-window " + number(o.corner_window) +
                        ": must be in [0, 10] quad edges (0 keeps every angle corner)");
@@ -213,6 +229,7 @@ PreparedSurface prepare_surface(const mesh::PolygonSoup& soup, const std::string
   start(timer, "density");
   density_and_lambda(o, static_cast<int>(clean.F.rows()), s);
   start(timer, "short features");
+  prune_small_regions(o, fo.user_edges, static_cast<int>(clean.F.rows()), s);
   prune_close_features(o, fo.user_edges, static_cast<int>(clean.F.rows()), s);
   prune_short_features(o, fo.user_edges, static_cast<int>(clean.F.rows()), s);
   start(timer, "corners");

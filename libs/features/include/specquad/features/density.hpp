@@ -11,17 +11,22 @@
 
 namespace specquad::features {
 
+/// Default averaging radius of the curvature density, normalised units.
+inline constexpr double kDefaultCurvatureSigma = 0.05;
+
 /// A parsed --density value.
 struct DensitySpec {
-  enum class Kind { Uniform, File, FeatureDist, Sizing };
+  enum class Kind { Uniform, File, FeatureDist, Sizing, Curvature };
   Kind kind = Kind::Uniform;
   std::string path;    ///< File and Sizing: a text file (one value per line) or a .npy
-  double alpha = 0.0;  ///< FeatureDist: r = 1 + alpha * exp(-d / sigma)
-  double sigma = 0.1;  ///< FeatureDist: decay length, normalised units
+  double alpha = 0.0;  ///< FeatureDist: r = 1 + alpha exp(-d / sigma); Curvature: 1 + alpha kappa
+  double sigma = 0.1;  ///< FeatureDist: decay length; Curvature: averaging radius (normalised)
   std::string text;    ///< the spec as given
 };
 
-/// Parses "uniform", "file:PATH", "featuredist:ALPHA[,SIGMA]", "sizing:PATH".
+/// Parses "uniform", "file:PATH", "featuredist:ALPHA[,SIGMA]", "sizing:PATH",
+/// "curvature:ALPHA[,SIGMA]" (SIGMA default 0.1 for featuredist, kDefaultCurvatureSigma for
+/// curvature).
 /// Throws InvalidInput naming the spec and the accepted forms.
 DensitySpec parse_density_spec(const std::string& spec);
 

@@ -50,4 +50,20 @@ FeatureGraph prune_close_features(const Eigen::MatrixXd& V, const Eigen::MatrixX
                                   double corner_angle_deg, PruneReport* report = nullptr,
                                   const std::vector<int>& smooth_vertices = {});
 
+/// Removes, one at a time until none is left, a feature curve bounding each region of the surface
+/// enclosed by curves whose area is below its threshold: the regions are the faces joined across
+/// edges that are not curve edges, a region's threshold is the area-weighted mean over its faces
+/// of `min_area` (per vertex, #V, V's units squared, averaged over a face's corners), and of the
+/// regions below it the one with the smallest ratio area / threshold goes first, losing its
+/// shortest removable curve (kind Feature, no protected edge) that has another region on its
+/// other side (ties by curve id). Such a region (a triangle or a sliver lens between noisy creases,
+/// a fraction of one element's area) cannot hold a quad: the layout gives it one flat quad
+/// (docs/DESIGN.md, "Small regions"). A region with no removable curve on its border stays.
+/// Rebuilds and reports as prune_short_features.
+FeatureGraph prune_small_regions(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                                 const FeatureGraph& graph, const Eigen::VectorXd& min_area,
+                                 const std::vector<std::array<int, 2>>& protected_edges,
+                                 double corner_angle_deg, PruneReport* report = nullptr,
+                                 const std::vector<int>& smooth_vertices = {});
+
 }  // namespace specquad::features

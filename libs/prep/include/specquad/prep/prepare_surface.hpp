@@ -32,6 +32,7 @@ struct PrepOptions {
   double min_feature_quads = 1.0;     ///< --min-feature-quads, local quad edges; 0 keeps all
   double corner_window = 0.5;  ///< --corner-window, local quad edges; 0 keeps every angle corner
   double min_feature_separation = 0.05;   ///< --min-feature-separation, local quad edges; 0 off
+  double min_region_quads = 0.5;          ///< --min-region-quads, local quad areas; 0 off
   std::string density = "uniform";        ///< --density spec (features::parse_density_spec)
   std::optional<double> lambda;           ///< --lambda, negative
   std::optional<double> target_quads;     ///< --target-quads, positive
@@ -58,8 +59,9 @@ struct PreparedSurface {
   Eigen::VectorXi input_vertex;          ///< #V: input file index, or -1 for refinement vertices
   features::FeatureGraph features;       ///< on the refined mesh
   features::FeatureReport feature_report;
-  features::PruneReport prune_report;  ///< feature curves shorter than --min-feature-quads
-  features::PruneReport close_report;  ///< feature curves within --min-feature-separation
+  features::PruneReport prune_report;   ///< feature curves shorter than --min-feature-quads
+  features::PruneReport close_report;   ///< feature curves within --min-feature-separation
+  features::PruneReport region_report;  ///< curves closing regions below --min-region-quads
   features::CornerThinningReport corner_report;  ///< angle corners below the element size
   double lambda = 0.0;                           ///< the wave number used by later stages
   std::string lambda_source;                     ///< "lambda", "target-quads" or "default"
