@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # The quad-mesh issue's tables: param-relax and subdivide time per model, and mesh-report's figures
 # for every example with its default parameters (no tuning per run).
-#   bench/run_quad.sh [MODEL...]      (default: square star fandisk block beetle bunny disk rockerarm)
+#   bench/run_quad.sh [MODEL...]      (default: square star fandisk block beetle bunny disk rockerarm elephant)
 # Runs make -f Makefile.pipeline MODEL=<m> OUT=bench/out (fresh each time), then also subdivide
 # --levels 1 on the same param state, and prints two Markdown tables for bench/RESULTS.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-models=("$@"); [ $# -gt 0 ] || models=(square star fandisk block beetle bunny disk rockerarm)
+models=("$@"); [ $# -gt 0 ] || models=(square star fandisk block beetle bunny disk rockerarm elephant)
 make -f Makefile.pipeline build >/dev/null
 rows=()
 for m in "${models[@]}"; do
