@@ -185,6 +185,8 @@ void run(const Options& o, const std::string& command) {
   mt["n_corners_pillowed"] = pillowed.size();
   mt["n_doublets_removed"] = doublets.n_removed;
   mt["n_doublets_kept"] = doublets.n_kept;
+  mt["n_curve_doublets_opened"] = doublets.n_curve_opened;
+  mt["n_doublet_edge_rotations"] = doublets.n_rotations;
   mt["untangle_moves"] = untangled.n_moves;
   mt["min_scaled_jacobian_before_untangle"] = untangled.min_before;
   mt["min_scaled_jacobian"] = final_quality.worst;  // of the final mesh
@@ -248,8 +250,9 @@ int main(int argc, char** argv) {
                "(default on)");
   app.add_flag("--doublet-removal,!--no-doublet-removal", o.doublet_removal,
                "Before Catmull-Clark and untangling, dissolve every interior vertex of valence 2 "
-               "that is not on a curve nor a corner (its two quads become one), repeatedly; only "
-               "on the layout itself (--resample 1) (default on)");
+               "that is not on a curve nor a corner (its two quads become one), repeatedly, and "
+               "open those on a curve by rotating a neighbour's edge onto them from each side; "
+               "only on the layout itself (--resample 1) (default on)");
   app.add_option("--pillow-angle", o.pillow_angle,
                  "Where one layout cell alone fills more than this many degrees of the surface "
                  "between two curves at a corner, pillow its corner quad (an inner quad joined to "

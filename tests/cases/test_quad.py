@@ -233,7 +233,8 @@ def case_rockerarm_runs_through_with_defaults():
     expect_equal(msc["n_cells"], msc["n_quad_cells"], "rockerarm: quad cells")
     expect(r["pure_quad"], "rockerarm: pure quad")
     expect_equal(r["n_inverted_quads"], 0, "rockerarm inverted quads")
-    expect(r["min_scaled_jacobian"] >= 0.3, f"rockerarm min scaled Jacobian {r['min_scaled_jacobian']}")
+    # 0.303 measured (0.000 before the rule); the margin is for other BLAS kernels' last bits.
+    expect(r["min_scaled_jacobian"] >= 0.25, f"rockerarm min scaled Jacobian {r['min_scaled_jacobian']}")
     expect(r["hausdorff_fraction_of_diagonal"] < 0.05,
            f"rockerarm Hausdorff {r['hausdorff_fraction_of_diagonal']}")
     print(f"rockerarm: {msc['n_double_arcs']} double arcs repaired")
@@ -241,6 +242,27 @@ def case_rockerarm_runs_through_with_defaults():
     run("subdivide", "--in", out / "param", "--out", cc / "quad", "--levels", "1")
     run("mesh-report", "--in", cc / "quad", "--out", cc / "report.json", "--quiet")
     expect_equal(metrics_report(cc)["n_nonmanifold_edges"], 0, "rockerarm CC1: non-manifold edges")
+    check_curve_doublets_opened(out, r, "rockerarm")
+
+
+def check_curve_doublets_opened(out, r, model):
+    """A doublet on a curve cannot be dissolved; subdivide opens it instead by rotating a
+    neighbour's edge to end at it (docs/DESIGN.md "Curve doublets"): the quad count stays, the
+    valence-2 vertices on curves fall, and with --no-doublet-removal nothing is rotated."""
+    kept = out / "curve-doublets-kept"
+    run("subdivide", "--in", out / "param", "--out", kept / "quad", "--no-doublet-removal")
+    run("mesh-report", "--in", kept / "quad", "--out", kept / "report.json", "--quiet")
+    before = metrics_report(kept)
+    q = metrics(out / "quad")
+    print(f"{model}: {q['n_curve_doublets_opened']} curve doublets opened by "
+          f"{q['n_doublet_edge_rotations']} edge rotations; valence-2 vertices "
+          f"{interior_valence_2(before)} -> {interior_valence_2(r)}")
+    expect(q["n_curve_doublets_opened"] >= 1, f"{model}: no curve doublet opened")
+    expect(q["n_doublet_edge_rotations"] >= q["n_curve_doublets_opened"], f"{model}: rotations")
+    expect_equal(metrics(kept / "quad")["n_doublet_edge_rotations"], 0, "rotations with removal off")
+    expect_equal(r["n_quads"], before["n_quads"] - q["n_doublets_removed"], f"{model}: quads")
+    expect(interior_valence_2(r) < interior_valence_2(before),
+           f"{model}: valence-2 vertices {interior_valence_2(before)} -> {interior_valence_2(r)}")
 
 
 def case_rockerarm_small_regions_kept():

@@ -5,6 +5,8 @@
 #include <optional>
 #include <set>
 
+#include "specquad/subdivide/untangle.hpp"
+
 namespace specquad::subdivide {
 namespace {
 
@@ -108,8 +110,6 @@ std::vector<char> dissolve_all(EditableQuads& e, const std::vector<char>& pinned
       changed = true;
     }
   }
-  for (std::size_t v = 0; v < pinned.size(); ++v)
-    if (!removed[v] && doublet_at(e, static_cast<int>(v))) ++r.n_kept;
   return removed;
 }
 
@@ -143,7 +143,123 @@ void compact(const EditableQuads& e, const std::vector<char>& removed, quadmesh:
   for (int& v : m.corners) v = new_index[v];
 }
 
+Quad quad_row(const quadmesh::QuadMesh& m, int q) {
+  return {m.Q(q, 0), m.Q(q, 1), m.Q(q, 2), m.Q(q, 3)};
+}
+
+void set_quad_row(quadmesh::QuadMesh& m, int q, const Quad& quad) {
+  for (int k = 0; k < 4; ++k) m.Q(q, k) = quad[k];
+}
+
+/// An edge rotation that opens one side of a curve doublet: quads `side` and `neighbour` become
+/// `first` and `second`, whose worst scaled Jacobian is `quality`.
+struct Rotation {
+  int side = -1, neighbour = -1;
+  Quad first{}, second{};
+  double quality = -2.0;
+};
+
+/// The quads of m around each vertex, and the sorted vertex sets of all quads.
+struct QuadIndex {
+  std::vector<std::vector<int>> around;
+  std::multiset<Quad> present;
+  explicit QuadIndex(const quadmesh::QuadMesh& m) : around(static_cast<std::size_t>(m.V.rows())) {
+    for (Eigen::Index q = 0; q < m.Q.rows(); ++q) {
+      const Quad quad = quad_row(m, static_cast<int>(q));
+      present.insert(sorted(quad));
+      for (int v : quad) around[v].push_back(static_cast<int>(q));
+    }
+  }
+};
+
+/// The quad other than q that has the directed edge (from, to), or -1.
+int quad_with_edge(const quadmesh::QuadMesh& m, const QuadIndex& index, int q, int from, int to) {
+  for (int n : index.around[from]) {
+    if (n == q) continue;
+    const Quad s = starting_at(quad_row(m, n), from);
+    if (s[1] == to) return n;
+  }
+  return -1;
+}
+
+/// Worst scaled Jacobian of quads a and b of m if their rows were `qa` and `qb` (m is restored).
+double trial_quality(quadmesh::QuadMesh& m, int a, int b, const Quad& qa, const Quad& qb) {
+  const Quad old_a = quad_row(m, a), old_b = quad_row(m, b);
+  set_quad_row(m, a, qa);
+  set_quad_row(m, b, qb);
+  const double worst = std::min(scaled_jacobian(m, a), scaled_jacobian(m, b));
+  set_quad_row(m, a, old_a);
+  set_quad_row(m, b, old_b);
+  return worst;
+}
+
+/// The rotation through edge k -> k+1 (k = 1 or 2) of quad `side` (corners from v), if allowed.
+std::optional<Rotation> rotation_through(quadmesh::QuadMesh& m, const QuadIndex& index,
+                                         const std::set<std::pair<int, int>>& curve_edges, int side,
+                                         const Quad& s, int k) {
+  const int p = s[k], q = s[k + 1];
+  if (curve_edges.count(std::minmax(p, q))) return std::nullopt;
+  if (index.around[p].size() < 4 || index.around[q].size() < 4) return std::nullopt;
+  const int neighbour = quad_with_edge(m, index, side, q, p);
+  if (neighbour < 0) return std::nullopt;
+  const Quad n = starting_at(quad_row(m, neighbour), q);  // (q, p, n2, n3)
+  // The hexagon from v: v, s[1..k], n2, n3, s[k+1..3].
+  std::vector<int> h(s.begin(), s.begin() + k + 1);
+  h.push_back(n[2]);
+  h.push_back(n[3]);
+  h.insert(h.end(), s.begin() + k + 1, s.end());
+  std::vector<int> distinct = h;
+  std::sort(distinct.begin(), distinct.end());
+  if (std::adjacent_find(distinct.begin(), distinct.end()) != distinct.end()) return std::nullopt;
+  Rotation r{side, neighbour, {h[0], h[1], h[2], h[3]}, {h[0], h[3], h[4], h[5]}};
+  if (index.present.count(sorted(r.first)) || index.present.count(sorted(r.second)))
+    return std::nullopt;
+  r.quality = trial_quality(m, side, neighbour, r.first, r.second);
+  return r;
+}
+
+/// Opens the side of v's curve doublet held by quad `side`, if a rotation beats the old quads.
+bool open_side(quadmesh::QuadMesh& m, const std::set<std::pair<int, int>>& curve_edges, int v,
+               int side) {
+  const QuadIndex index(m);
+  const Quad s = starting_at(quad_row(m, side), v);
+  std::optional<Rotation> best;
+  for (int k : {1, 2}) {
+    const std::optional<Rotation> r = rotation_through(m, index, curve_edges, side, s, k);
+    if (r && (!best || r->quality > best->quality)) best = r;
+  }
+  if (!best) return false;
+  const double old = std::min(scaled_jacobian(m, side), scaled_jacobian(m, best->neighbour));
+  if (!(best->quality > old)) return false;
+  set_quad_row(m, best->side, best->first);
+  set_quad_row(m, best->neighbour, best->second);
+  return true;
+}
+
 }  // namespace
+
+void open_curve_doublets(quadmesh::QuadMesh& m, DoubletRemoval& r) {
+  std::set<std::pair<int, int>> curve_edges;
+  for (Eigen::Index i = 0; i < m.curve_edges.rows(); ++i)
+    curve_edges.insert(std::minmax(m.curve_edges(i, 0), m.curve_edges(i, 1)));
+  std::vector<char> corner(static_cast<std::size_t>(m.V.rows()), 0);
+  for (int c : m.corners) corner[c] = 1;
+  std::vector<int> candidates;
+  {
+    const EditableQuads e = editable_quads(m);
+    for (int v = 0; v < m.V.rows(); ++v)
+      if (!corner[v] && m.vertex_curve(v) >= 0 && doublet_at(e, v)) candidates.push_back(v);
+  }
+  for (int v : candidates) {
+    const EditableQuads e = editable_quads(m);  // an earlier opening may have changed v's quads
+    if (!doublet_at(e, v)) continue;
+    const std::vector<int> sides = e.vertex_quads[v];
+    int rotations = 0;
+    for (int side : sides) rotations += open_side(m, curve_edges, v, side);
+    r.n_rotations += rotations;
+    r.n_curve_opened += rotations > 0;
+  }
+}
 
 DoubletRemoval remove_doublets(quadmesh::QuadMesh& mesh) {
   quadmesh::validate(mesh);
@@ -151,6 +267,10 @@ DoubletRemoval remove_doublets(quadmesh::QuadMesh& mesh) {
   DoubletRemoval r;
   const std::vector<char> removed = dissolve_all(e, pinned_vertices(mesh), r);
   compact(e, removed, mesh, r);
+  open_curve_doublets(mesh, r);
+  r.n_kept = 0;
+  const EditableQuads after = editable_quads(mesh);
+  for (int v = 0; v < mesh.V.rows(); ++v) r.n_kept += doublet_at(after, v).has_value();
   quadmesh::validate(mesh);
   return r;
 }

@@ -199,3 +199,78 @@ TEST_CASE("a doublet is kept when merging gives a degenerate or an existing quad
   CHECK(r.n_kept == expected_kept);
   CHECK(same(m.Q, before.Q));
 }
+
+namespace {
+
+/// grid(4) with a feature curve (curve 1) along the row y = 2, whose middle vertex 12 = (2, 2) is
+/// a doublet: on each side, the two grid quads at 12 are replaced by a quad with a straight corner
+/// at 12 and its neighbour, the same hexagon cut along the other diagonal.
+quadmesh::QuadMesh curve_doublet_in_grid() {
+  quadmesh::QuadMesh m = grid(4);
+  m.curve_kind.push_back(quadmesh::CurveKind::Feature);
+  const auto n = m.curve_edges.rows();
+  m.curve_edges.conservativeResize(n + 4, 2);
+  m.curve_edges.bottomRows(4) << 10, 11, 11, 12, 12, 13, 13, 14;
+  m.curve_edge_curve.conservativeResize(n + 4);
+  m.curve_edge_curve.tail(4).setConstant(1);
+  m.vertex_curve(11) = m.vertex_curve(12) = m.vertex_curve(13) = 1;
+  m.corners.conservativeResize(6);
+  m.corners.tail(2) << 10, 14;   // where the feature meets the boundary
+  m.Q.row(9) << 12, 13, 16, 11;  // above: (v, c, x, a), straight at 12
+  m.Q.row(10) << 13, 18, 17, 16;
+  m.Q.row(5) << 12, 11, 8, 13;  // below
+  m.Q.row(6) << 11, 6, 7, 8;
+  return m;
+}
+
+/// grid(4) with the same curve and no doublet.
+quadmesh::QuadMesh grid_with_row_curve() {
+  quadmesh::QuadMesh m = curve_doublet_in_grid();
+  const quadmesh::QuadMesh g = grid(4);
+  for (int q : {5, 6, 9, 10}) m.Q.row(q) = g.Q.row(q);
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("a doublet on a curve is opened by rotating one edge on each side", "[subdivide]") {
+  quadmesh::QuadMesh m = curve_doublet_in_grid();
+  REQUIRE(valid_and_oriented_up(m));
+  const std::vector<double> before = subdivide::test::quad_qualities(m);
+  REQUIRE(*std::min_element(before.begin(), before.end()) < 0.01);  // the straight corners
+  const subdivide::DoubletRemoval r = subdivide::remove_doublets(m);
+  CHECK(r.n_removed == 0);
+  CHECK(r.n_curve_opened == 1);
+  CHECK(r.n_rotations == 2);
+  CHECK(r.n_kept == 0);
+  CHECK(valid_and_oriented_up(m));
+  // Back to the grid: every quad a unit square, the vertices and curves as they were.
+  const quadmesh::QuadMesh expected = grid_with_row_curve();
+  CHECK(quad_set(m) == quad_set(expected));
+  const std::vector<double> after = subdivide::test::quad_qualities(m);
+  CHECK(*std::min_element(after.begin(), after.end()) == Approx(1.0));
+  CHECK(same(m.V, expected.V));
+  CHECK(same(m.curve_edges, expected.curve_edges));
+  CHECK(same(m.corners, expected.corners));
+}
+
+TEST_CASE("a curve doublet at a corner, or whose rotations are refused, stays", "[subdivide]") {
+  quadmesh::QuadMesh m = curve_doublet_in_grid();
+  SECTION("a corner") {
+    m.corners.conservativeResize(7);
+    m.corners(6) = 12;
+  }
+  SECTION("every edge it could give up is a curve edge") {
+    const auto n = m.curve_edges.rows();
+    m.curve_edges.conservativeResize(n + 4, 2);
+    m.curve_edges.bottomRows(4) << 13, 16, 16, 11, 11, 8, 8, 13;
+    m.curve_edge_curve.conservativeResize(n + 4);
+    m.curve_edge_curve.tail(4).setConstant(1);
+  }
+  const quadmesh::QuadMesh before = m;
+  const subdivide::DoubletRemoval r = subdivide::remove_doublets(m);
+  CHECK(r.n_curve_opened == 0);
+  CHECK(r.n_rotations == 0);
+  CHECK(r.n_kept == 1);
+  CHECK(same(m.Q, before.Q));
+}
