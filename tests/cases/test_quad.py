@@ -364,6 +364,25 @@ def case_elephant_local_persistence():
            f"local {h_local}")
 
 
+def case_elephant_curvature_density():
+    """elephant at its defaults but for --density curvature:1 (r = 1 + kappa, docs/DESIGN.md
+    "Curvature density"): the trunk, a tube thinner than one element at uniform density, gets
+    elements that fit it, and the layout no longer caps it (Hausdorff 13.3% -> 1.7% measured)."""
+    out_u, uniform = quad_chain("elephant", tag="-uniform", vibration=True)
+    out_c, curved = quad_chain("elephant", "--density", "curvature:1", tag="-curvature",
+                               vibration=True)
+    prep = metrics(out_c / "prep")
+    h_u = uniform["hausdorff_fraction_of_diagonal"]
+    h_c = curved["hausdorff_fraction_of_diagonal"]
+    print(f"elephant: density max {prep['density_max']:.1f}; Hausdorff {h_u:.4f} uniform, "
+          f"{h_c:.4f} curvature:1 ({uniform['n_quads']} and {curved['n_quads']} quads, "
+          f"{curved['n_inverted_quads']} inverted)")
+    expect(prep["density_max"] > 4, f"elephant: curvature density max {prep['density_max']}")
+    expect(h_c < 0.03, f"elephant Hausdorff {h_c} with the curvature density")
+    expect(h_c < h_u / 3, f"elephant: curvature density {h_c} against uniform {h_u}")
+    expect_equal(curved["n_inverted_quads"], 0, "elephant inverted quads, curvature density")
+
+
 def case_same_bytes_twice():
     """param-relax (per-cell maps in parallel) and subdivide give the same bytes on a rerun."""
     out, _ = quad_chain("square", "--lambda", -(4 * math.pi) ** 2, tag="-again",
