@@ -267,6 +267,20 @@ FeatureGraph prune_until_done(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F
   }
 }
 
+/// prune_until_done removing one curve per round: `pick` returns its id, or -1 when done.
+template <class PickOne>
+FeatureGraph prune_one_at_a_time(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                                 const FeatureGraph& graph, double corner_angle_deg,
+                                 const std::vector<int>& smooth_vertices, PruneReport& rep,
+                                 PickOne pick) {
+  return prune_until_done(V, F, graph, corner_angle_deg, smooth_vertices, rep,
+                          [&](const FeatureGraph& g) {
+                            std::vector<char> remove(g.curves.size(), 0);
+                            if (const int c = pick(g); c >= 0) remove[c] = 1;
+                            return remove;
+                          });
+}
+
 }  // namespace
 
 FeatureGraph prune_short_features(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
@@ -292,14 +306,11 @@ FeatureGraph prune_close_features(const Eigen::MatrixXd& V, const Eigen::MatrixX
   PruneReport local;
   const EdgeSet protect = edge_set(protected_edges);
   const bool active = separation.size() == V.rows() && separation.maxCoeff() > 0;
-  return prune_until_done(V, F, graph, corner_angle_deg, smooth_vertices, report ? *report : local,
-                          [&](const FeatureGraph& g) {
-                            std::vector<char> remove(g.curves.size(), 0);
-                            const int c =
-                                active ? closest_shadowed_curve(V, g, separation, protect) : -1;
-                            if (c >= 0) remove[c] = 1;
-                            return remove;
-                          });
+  return prune_one_at_a_time(V, F, graph, corner_angle_deg, smooth_vertices,
+                             report ? *report : local, [&](const FeatureGraph& g) {
+                               return active ? closest_shadowed_curve(V, g, separation, protect)
+                                             : -1;
+                             });
 }
 
 FeatureGraph prune_small_regions(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
@@ -312,15 +323,12 @@ FeatureGraph prune_small_regions(const Eigen::MatrixXd& V, const Eigen::MatrixXi
   const bool active = min_area.size() == V.rows() && min_area.maxCoeff() > 0;
   const mesh::EdgeTopology topo = mesh::edge_topology(F, static_cast<int>(V.rows()));
   const Eigen::VectorXd face_area = mesh::face_areas(V, F);
-  return prune_until_done(
-      V, F, graph, corner_angle_deg, smooth_vertices, report ? *report : local,
-      [&](const FeatureGraph& g) {
-        std::vector<char> remove(g.curves.size(), 0);
-        const int c =
-            active ? curve_closing_small_region(V, F, topo, face_area, g, min_area, protect) : -1;
-        if (c >= 0) remove[c] = 1;
-        return remove;
-      });
+  return prune_one_at_a_time(V, F, graph, corner_angle_deg, smooth_vertices,
+                             report ? *report : local, [&](const FeatureGraph& g) {
+                               return active ? curve_closing_small_region(V, F, topo, face_area, g,
+                                                                          min_area, protect)
+                                             : -1;
+                             });
 }
 
 }  // namespace specquad::features
