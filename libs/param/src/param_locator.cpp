@@ -25,13 +25,30 @@ Eigen::Vector3d weights_in(const CornerUV& uv, Eigen::Index s, const Eigen::Vect
 
 ParamLocator::ParamLocator(const BarycentricSubdivision& bs, const CellPatches& patches,
                            const CellParameterisation& param)
-    : bs_(bs), patches_(patches), param_(param), triangles_(patches.cells.size()) {
-  for (std::size_t s = 0; s < param.cell.size(); ++s)
+    : bs_(bs),
+      patches_(patches),
+      param_(param),
+      triangles_(patches.cells.size()),
+      cell_box_(patches.cells.size(), Eigen::Vector4d(1e300, 1e300, -1e300, -1e300)) {
+  for (std::size_t s = 0; s < param.cell.size(); ++s) {
     triangles_[param.cell[s]].push_back(static_cast<int>(s));
+    Eigen::Vector4d& box = cell_box_[param.cell[s]];
+    for (int i = 0; i < 3; ++i) {
+      const double u = param.uv(static_cast<Eigen::Index>(s), 2 * i);
+      const double v = param.uv(static_cast<Eigen::Index>(s), 2 * i + 1);
+      box = Eigen::Vector4d(std::min(box(0), u), std::min(box(1), v), std::max(box(2), u),
+                            std::max(box(3), v));
+    }
+  }
 }
 
-ParamLocator::Hit ParamLocator::search(int cell, const Eigen::Vector2d& p) const {
-  Hit best;
+ParamLocator::Hit ParamLocator::search(int cell, const Eigen::Vector2d& p, const Hit& start) const {
+  Hit best = start;
+  const Eigen::Vector4d& box = cell_box_[cell];
+  const double cell_slack = std::max(0.0, -best.inside) + 1e-9;
+  if (p.x() < box(0) - cell_slack || p.x() > box(2) + cell_slack || p.y() < box(1) - cell_slack ||
+      p.y() > box(3) + cell_slack)
+    return best;
   for (int s : triangles_[cell]) {
     const auto& uv = param_.uv;
     // Cheap box test first: skip triangles whose uv box misses p by more than the best miss.
@@ -50,19 +67,19 @@ ParamLocator::Hit ParamLocator::search(int cell, const Eigen::Vector2d& p) const
 
 ParamLocator::Hit ParamLocator::locate(int cell, const Eigen::Vector2d& uv) const {
   if (!patches_.cells[cell].valid) return {};
-  Hit best = search(cell, uv);
+  Hit best = search(cell, uv, Hit{});
   if (best.inside >= -1e-9) return best;
   // Beyond the cell's own triangles: look across each side, then across the next side.
   for (int k = 0; k < 4; ++k)
     for (const SideNeighbour& nb : patches_.cells[cell].neighbours[k]) {
       const Eigen::Vector2d q = side_transition(k, nb.side).apply(uv);
-      const Hit h = search(nb.cell, q);
+      const Hit h = search(nb.cell, q, best);
       if (h.inside > best.inside) best = h;
       if (best.inside >= -1e-9) return best;
       for (int k2 = 0; k2 < 4; ++k2)
         for (const SideNeighbour& nb2 : patches_.cells[nb.cell].neighbours[k2]) {
           if (k2 == nb.side) continue;
-          const Hit h2 = search(nb2.cell, side_transition(k2, nb2.side).apply(q));
+          const Hit h2 = search(nb2.cell, side_transition(k2, nb2.side).apply(q), best);
           if (h2.inside > best.inside) best = h2;
           if (best.inside >= -1e-9) return best;
         }

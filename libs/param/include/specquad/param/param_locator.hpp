@@ -41,11 +41,15 @@ class ParamLocator {
   Eigen::Vector3d position(const Hit& h) const;
 
  private:
-  Hit search(int cell, const Eigen::Vector2d& uv) const;
+  /// The best of `best` and the triangles of `cell` at uv: cells and triangles whose uv box
+  /// misses uv by more than best's miss are skipped, as none of them could beat it.
+  Hit search(int cell, const Eigen::Vector2d& uv, const Hit& best) const;
   const BarycentricSubdivision& bs_;
   const CellPatches& patches_;
   const CellParameterisation& param_;
   std::vector<std::vector<int>> triangles_;  ///< per cell
+  std::vector<Eigen::Vector4d>
+      cell_box_;  ///< per cell: min u, min v, max u, max v of its triangles
 };
 
 /// Per cell, the area-weighted mean over its small triangles of the conformal distortion
