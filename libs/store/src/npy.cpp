@@ -266,7 +266,12 @@ std::vector<std::uint8_t> serialise_npy(const NpyArray& a) {
   return out;
 }
 
-NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& label) {
+namespace {
+
+/// Everything of parse_npy but the data: dtype and shape, checked against the bytes' length;
+/// `data_offset` receives where the data starts.
+NpyArray parse_npy_header(std::span<const std::uint8_t> bytes, const std::string& label,
+                          std::size_t& data_offset) {
   if (bytes.size() < kMagicSize + 4)
     fail(label, "not a .npy file (only " + std::to_string(bytes.size()) + " bytes)");
   if (std::memcmp(bytes.data(), kMagic, kMagicSize) != 0)
@@ -305,7 +310,24 @@ NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& label
   if (available > expected)
     fail(label, std::to_string(available - expected) + " trailing bytes after the data of shape " +
                     shape_literal(a.shape));
-  a.data.assign(bytes.begin() + static_cast<std::ptrdiff_t>(prefix + header_len), bytes.end());
+  data_offset = prefix + header_len;
+  return a;
+}
+
+}  // namespace
+
+NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& label) {
+  std::size_t offset = 0;
+  NpyArray a = parse_npy_header(bytes, label, offset);
+  a.data.assign(bytes.begin() + static_cast<std::ptrdiff_t>(offset), bytes.end());
+  return a;
+}
+
+NpyArray parse_npy(std::vector<std::uint8_t>&& bytes, const std::string& label) {
+  std::size_t offset = 0;
+  NpyArray a = parse_npy_header(std::span<const std::uint8_t>(bytes), label, offset);
+  a.data = std::move(bytes);
+  a.data.erase(a.data.begin(), a.data.begin() + static_cast<std::ptrdiff_t>(offset));
   return a;
 }
 
@@ -334,7 +356,7 @@ NpyArray read_npy(const std::filesystem::path& file) {
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(size));
   in.read(reinterpret_cast<char*>(bytes.data()), size);
   if (in.gcount() != size) throw InvalidInput(file.string() + ": read failed");
-  return parse_npy(bytes, file.string());
+  return parse_npy(std::move(bytes), file.string());
 }
 
 }  // namespace specquad::store

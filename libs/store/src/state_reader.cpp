@@ -18,13 +18,15 @@ fs::path strip_trailing_separator(fs::path p) {
   return p;
 }
 
-std::string read_whole_file(const fs::path& file) {
+/// The bytes of a file, in the buffer the caller keeps (an array's data is parsed in place).
+template <class Bytes>
+Bytes read_whole_file(const fs::path& file) {
   std::ifstream in(file, std::ios::binary | std::ios::ate);
   if (!in) throw InvalidInput(file.string() + ": cannot open for reading");
   const std::streamoff size = in.tellg();
   in.seekg(0);
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  in.read(bytes.data(), size);
+  Bytes bytes(static_cast<std::size_t>(size), 0);
+  in.read(reinterpret_cast<char*>(bytes.data()), size);
   if (in.gcount() != size) throw InvalidInput(file.string() + ": read failed");
   return bytes;
 }
@@ -79,7 +81,7 @@ StateReader::StateReader(std::filesystem::path dir)
   std::error_code ec;
   if (!fs::is_regular_file(file, ec))
     throw InvalidInput(dir_.string() + ": not a state (no manifest.json)");
-  const std::string text = read_whole_file(file);
+  const std::string text = read_whole_file<std::string>(file);
   manifest_sha256_ = sha256_bytes(text.data(), text.size());
   try {
     manifest_ = Json::parse(text);
@@ -105,13 +107,13 @@ const Json& StateReader::output_entry(const std::string& name) const {
   throw InvalidInput(dir_.string() + ": state (" + stage() + ") has no output '" + name + "'");
 }
 
-std::string StateReader::checked_bytes(const Json& entry) const {
+std::vector<std::uint8_t> StateReader::checked_bytes(const Json& entry) const {
   const fs::path file = dir_ / entry.at("file").get<std::string>();
   std::error_code ec;
   if (!fs::is_regular_file(file, ec))
     throw InvalidInput(file.string() + " is missing from the state; rerun the stage that wrote " +
                        dir_.string() + " (" + stage() + ")");
-  std::string bytes = read_whole_file(file);
+  std::vector<std::uint8_t> bytes = read_whole_file<std::vector<std::uint8_t>>(file);
   if (sha256_bytes(bytes.data(), bytes.size()) != entry.at("sha256").get<std::string>())
     throw InvalidInput(file.string() +
                        " changed since the state was written (sha256 mismatch); rerun the stage "
@@ -124,10 +126,7 @@ NpyArray StateReader::read_array(const std::string& name) const {
   const Json& entry = output_entry(name);
   const std::string label = (dir_ / entry.at("file").get<std::string>()).string();
   if (entry.value("format", "") != "npy") throw InvalidInput(label + ": not an .npy output");
-  const std::string bytes = checked_bytes(entry);
-  NpyArray a = parse_npy(std::span<const std::uint8_t>(
-                             reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()),
-                         label);
+  NpyArray a = parse_npy(checked_bytes(entry), label);
   if (entry.contains("dtype") && entry["dtype"] != dtype_name(a.dtype))
     throw InvalidInput(label + ": dtype " + dtype_name(a.dtype) + " differs from the manifest's " +
                        entry["dtype"].dump());
@@ -150,7 +149,8 @@ SparseMatrix StateReader::read_csr(const std::string& name) const {
 }
 
 std::string StateReader::read_file(const std::string& name) const {
-  return checked_bytes(output_entry(name));
+  const std::vector<std::uint8_t> bytes = checked_bytes(output_entry(name));
+  return std::string(bytes.begin(), bytes.end());
 }
 
 std::optional<StateReader> StateReader::input_state(const std::string& name) const {

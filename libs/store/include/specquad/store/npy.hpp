@@ -81,6 +81,9 @@ NpyArray read_npy(const std::filesystem::path& file);
 NpyArray parse_npy(const std::vector<std::uint8_t>& bytes, const std::string& label);
 /// The same, from a view of the bytes (no copy of the file).
 NpyArray parse_npy(std::span<const std::uint8_t> bytes, const std::string& label);
+/// The same, taking over the bytes' buffer for the array's data (no second buffer: the data is
+/// moved down over the header in place).
+NpyArray parse_npy(std::vector<std::uint8_t>&& bytes, const std::string& label);
 /// Serialises `a` to .npy bytes.
 std::vector<std::uint8_t> serialise_npy(const NpyArray& a);
 /// The .npy header of `a` (magic, version, length, dict, padding): serialise_npy(a) is this

@@ -141,7 +141,7 @@ class StateReader {
 
  private:
   const Json& output_entry(const std::string& name) const;
-  std::string checked_bytes(const Json& entry) const;
+  std::vector<std::uint8_t> checked_bytes(const Json& entry) const;
 
   std::filesystem::path dir_;
   Json manifest_;
