@@ -11,5 +11,5 @@ add_library(specquad_features
   src/thin_corners.cpp)
 target_include_directories(specquad_features PUBLIC include)
 target_link_libraries(specquad_features PUBLIC specquad_mesh specquad_core Eigen3::Eigen
-  PRIVATE specquad_store specquad_spatial)
+  PRIVATE specquad_store specquad_spatial specquad_operators)
 specquad_add_lib_tests(features)

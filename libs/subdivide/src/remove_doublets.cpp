@@ -159,24 +159,11 @@ struct Rotation {
   double quality = -2.0;
 };
 
-/// The quads of m around each vertex, and the sorted vertex sets of all quads.
-struct QuadIndex {
-  std::vector<std::vector<int>> around;
-  std::multiset<Quad> present;
-  explicit QuadIndex(const quadmesh::QuadMesh& m) : around(static_cast<std::size_t>(m.V.rows())) {
-    for (Eigen::Index q = 0; q < m.Q.rows(); ++q) {
-      const Quad quad = quad_row(m, static_cast<int>(q));
-      present.insert(sorted(quad));
-      for (int v : quad) around[v].push_back(static_cast<int>(q));
-    }
-  }
-};
-
 /// The quad other than q that has the directed edge (from, to), or -1.
-int quad_with_edge(const quadmesh::QuadMesh& m, const QuadIndex& index, int q, int from, int to) {
-  for (int n : index.around[from]) {
+int quad_with_edge(const EditableQuads& e, int q, int from, int to) {
+  for (int n : e.vertex_quads[from]) {
     if (n == q) continue;
-    const Quad s = starting_at(quad_row(m, n), from);
+    const Quad s = starting_at(e.quads[n], from);
     if (s[1] == to) return n;
   }
   return -1;
@@ -194,15 +181,15 @@ double trial_quality(quadmesh::QuadMesh& m, int a, int b, const Quad& qa, const 
 }
 
 /// The rotation through edge k -> k+1 (k = 1 or 2) of quad `side` (corners from v), if allowed.
-std::optional<Rotation> rotation_through(quadmesh::QuadMesh& m, const QuadIndex& index,
+std::optional<Rotation> rotation_through(quadmesh::QuadMesh& m, const EditableQuads& index,
                                          const std::set<std::pair<int, int>>& curve_edges, int side,
                                          const Quad& s, int k) {
   const int p = s[k], q = s[k + 1];
   if (curve_edges.count(std::minmax(p, q))) return std::nullopt;
-  if (index.around[p].size() < 4 || index.around[q].size() < 4) return std::nullopt;
-  const int neighbour = quad_with_edge(m, index, side, q, p);
+  if (index.vertex_quads[p].size() < 4 || index.vertex_quads[q].size() < 4) return std::nullopt;
+  const int neighbour = quad_with_edge(index, side, q, p);
   if (neighbour < 0) return std::nullopt;
-  const Quad n = starting_at(quad_row(m, neighbour), q);  // (q, p, n2, n3)
+  const Quad n = starting_at(index.quads[neighbour], q);  // (q, p, n2, n3)
   // The hexagon from v: v, s[1..k], n2, n3, s[k+1..3].
   std::vector<int> h(s.begin(), s.begin() + k + 1);
   h.push_back(n[2]);
@@ -221,7 +208,7 @@ std::optional<Rotation> rotation_through(quadmesh::QuadMesh& m, const QuadIndex&
 /// Opens the side of v's curve doublet held by quad `side`, if a rotation beats the old quads.
 bool open_side(quadmesh::QuadMesh& m, const std::set<std::pair<int, int>>& curve_edges, int v,
                int side) {
-  const QuadIndex index(m);
+  const EditableQuads index = editable_quads(m);
   const Quad s = starting_at(quad_row(m, side), v);
   std::optional<Rotation> best;
   for (int k : {1, 2}) {
