@@ -4,21 +4,25 @@
 #   bench/run_quad.sh [MODEL...]      (default: square star fandisk block beetle bunny disk rockerarm elephant)
 # Runs make -f Makefile.pipeline MODEL=<m> OUT=bench/out (fresh each time), then also subdivide
 # --levels 1 on the same param state, and prints two Markdown tables for bench/RESULTS.md.
+# Environment: PIPELINE_ARGS (extra make variables, e.g. "DENSITY=curvature:1") and BENCH_OUT
+# (the output directory, default bench/out), for the variants RESULTS.md quotes:
+#   PIPELINE_ARGS="DENSITY=curvature:1" BENCH_OUT=bench/out-curvature bench/run_quad.sh bunny elephant
 set -euo pipefail
 cd "$(dirname "$0")/.."
 models=("$@"); [ $# -gt 0 ] || models=(square star fandisk block beetle bunny disk rockerarm elephant)
 make -f Makefile.pipeline build >/dev/null
-rows=()
+out="${BENCH_OUT:-bench/out}"
+read -r -a extra <<< "${PIPELINE_ARGS:-}"
 for m in "${models[@]}"; do
-  rm -rf "bench/out/$m"
-  make -s -f Makefile.pipeline MODEL="$m" OUT=bench/out >/dev/null 2>&1
-  build/bin/subdivide --in "bench/out/$m/param" --out "bench/out/$m/quad-cc1" --levels 1 --quiet
-  build/bin/mesh-report --in "bench/out/$m/quad-cc1" --out "bench/out/$m/report-cc1.json" --quiet
+  rm -rf "${out:?}/$m"
+  make -s -f Makefile.pipeline MODEL="$m" OUT="$out" "${extra[@]}" >/dev/null 2>&1
+  build/bin/subdivide --in "$out/$m/param" --out "$out/$m/quad-cc1" --levels 1 --quiet
+  build/bin/mesh-report --in "$out/$m/quad-cc1" --out "$out/$m/report-cc1.json" --quiet
 done
-/usr/bin/python3 - "${models[@]}" <<'PY'
+BENCH_OUT="$out" /usr/bin/python3 - "${models[@]}" <<'PY'
 import json, os, sys
 def load(*p):
-    p = os.path.join("bench/out", *p)
+    p = os.path.join(os.environ["BENCH_OUT"], *p)
     return json.load(open(p)) if os.path.exists(p) else None
 print("| model | prep vertices | param-relax s | subdivide s | whole pipeline s | cells parameterised | nodes kept | distortion mean (before) |")
 print("|---|---:|---:|---:|---:|---:|---:|---:|")
