@@ -17,9 +17,11 @@ struct Paths {
   std::string in, out;
 };
 
-/// Where f is below this fraction of its largest local amplitude, persistence is measured as if
-/// the amplitude were this: f there is too weak to trust its smallest wiggles.
-constexpr double kAmplitudeFloor = 0.05;
+/// Where f is below `amplitude_floor` of its largest local amplitude, persistence is measured as
+/// if the amplitude were that: f there is too weak to trust its smallest wiggles.
+struct AmplitudeOptions {
+  double amplitude_floor = 0.001;
+};
 
 void print_summary(const store::Json& m) {
   log_info("extract-msc: " + std::to_string(m["n_minima"].get<int>()) + " minima, " +
@@ -32,7 +34,8 @@ void print_summary(const store::Json& m) {
   for (const auto& w : m["warnings"]) log_warning("extract-msc: " + w.get<std::string>());
 }
 
-void run(const Paths& p, const msc::MscOptions& o, const std::string& command) {
+void run(const Paths& p, const msc::MscOptions& o, const AmplitudeOptions& a,
+         const std::string& command) {
   PhaseTimer timer("extract-msc");
   timer.start("read states");
   const store::StateReader qe(p.in);
@@ -46,7 +49,7 @@ void run(const Paths& p, const msc::MscOptions& o, const std::string& command) {
   const double lambda = qe.metrics().value("lambda", 0.0);
   const int rings = msc::wavelength_rings(in.complex, in.V, lambda);
   const Eigen::VectorXd amplitude =
-      msc::relative_local_amplitude(in.complex, in.f, rings, kAmplitudeFloor);
+      msc::relative_local_amplitude(in.complex, in.f, rings, a.amplitude_floor);
   timer.start("morse-smale complex");
   const msc::MorseSmaleComplex complex =
       msc::morse_smale_complex(in.complex, in.f, o, &amplitude, &in.V);
@@ -54,7 +57,8 @@ void run(const Paths& p, const msc::MscOptions& o, const std::string& command) {
   store::StateWriter state(p.out, "extract-msc", timer, command,
                            store::Json{{"persistence", o.persistence},
                                        {"repair", o.repair},
-                                       {"local_persistence", o.local_persistence}});
+                                       {"local_persistence", o.local_persistence},
+                                       {"amplitude_floor", a.amplitude_floor}});
   state.add_input_state("qe", qe);
   msc::write_msc_state(in, complex, state);
   state.metrics()["amplitude_rings"] = rings;
@@ -75,6 +79,7 @@ int main(int argc, char** argv) {
       "extract-msc"};
   Paths paths;
   msc::MscOptions options;
+  AmplitudeOptions amplitude;
   app.add_option("--in", paths.in, "Input state (solve-qe or enhance-vibration)")->required();
   app.add_option("--out", paths.out, "Output msc state directory (written atomically)")->required();
   app.add_option("--persistence", options.persistence,
@@ -84,11 +89,19 @@ int main(int argc, char** argv) {
       ->check(cli::closed(0.0, 1.0, "(a fraction of the range of f)"));
   app.add_flag("--local-persistence,!--global-persistence", options.local_persistence,
                "Measure persistence against the range of f near the pair (its largest |f| within "
-               "one wavelength, relative to the largest anywhere, at least 0.05) instead of the "
+               "one wavelength, relative to the largest anywhere, at least --amplitude-floor) "
+               "instead of the "
                "global range alone, so weakly vibrating regions keep their cells (default on)");
+  app.add_option("--amplitude-floor", amplitude.amplitude_floor,
+                 "The smallest relative local amplitude the local persistence assumes: where f "
+                 "is weaker than this fraction of the largest amplitude, pairs are measured as if "
+                 "it were this")
+      ->capture_default_str()
+      ->check(cli::closed(1e-6, 1.0, "(a fraction of the largest amplitude)"));
   app.add_flag("--repair,!--no-repair", options.repair,
                "Repair degenerate cells by cancelling an extremum enclosed by one saddle's two "
                "arcs (default on)");
   add_common_options(app);
-  return stage_main(app, argc, argv, [&] { run(paths, options, command_line(argc, argv)); });
+  return stage_main(app, argc, argv,
+                    [&] { run(paths, options, amplitude, command_line(argc, argv)); });
 }

@@ -41,6 +41,7 @@ OPTIONS = {
     "extract-msc": {
         "--in": None, "--out": None, "--persistence": "fraction of the range of f",
         "--local-persistence": "wavelength", "--global-persistence": "wavelength",
+        "--amplitude-floor": "fraction of the largest amplitude",
         "--repair": None, "--no-repair": None,
     },
     "param-relax": {"--in": None, "--out": None, "--relax": None, "--no-relax": None},
@@ -201,6 +202,7 @@ BAD_VALUES = [
     ("enhance-vibration", "--step-tolerance", "0.6", [r"re:0(\.0+)? to 0\.50*"]),
     ("extract-msc", "--persistence", "-0.01", ["[0, 1] (a fraction of the range of f)"]),
     ("extract-msc", "--persistence", "1.5", ["[0, 1] (a fraction of the range of f)"]),
+    ("extract-msc", "--amplitude-floor", "0", ["(a fraction of the largest amplitude)"]),
     ("subdivide", "--resample", "-1", ["[0, 64] quads per cell side"]),
     ("subdivide", "--resample", "65", ["[0, 64] quads per cell side"]),
     ("subdivide", "--levels", "-1", ["[0, 6] levels"]),

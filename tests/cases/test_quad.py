@@ -341,33 +341,44 @@ def check_pillowed_corners(out, r, model):
     expect_equal(r["n_inverted_quads"], 0, f"{model}: inverted quads with the pillows")
 
 
-def case_elephant_local_persistence():
-    """An organic model at its defaults (its 30-degree creases are mesh noise). The QE's amplitude
-    gathers in a few regions; persistence relative to the local amplitude keeps cells where f is
-    weak, the global rule (--global-persistence) leaves cells many wavelengths wide there.
-    Its noise creases are kept here (--min-region-quads 0): they enclose regions of one or two
-    triangles, and without them nothing holds the trunk, a tube thinner than one element at this
-    quad count, which the layout then caps (13% of the diagonal; docs/DESIGN.md "Small regions")."""
-    out, r = quad_chain("elephant", "--min-region-quads", "0", vibration=True)
-    expect(r["pure_quad"], "elephant: pure quad")
-    h_local = r["hausdorff_fraction_of_diagonal"]
-    g = harness.OUT / "elephant-global"
-    run("extract-msc", "--in", out / "vib", "--out", g / "msc", "--global-persistence")
+def msc_onwards(out, tag, *msc_args):
+    """Reruns extract-msc (with msc_args), param-relax, subdivide and mesh-report on out/vib into
+    a sibling directory; returns the report's metrics."""
+    g = harness.OUT / (out.name + tag)
+    run("extract-msc", "--in", out / "vib", "--out", g / "msc", *msc_args)
     run("param-relax", "--in", g / "msc", "--out", g / "param")
     run("subdivide", "--in", g / "param", "--out", g / "quad")
     run("mesh-report", "--in", g / "quad", "--out", g / "report.json", "--quiet")
-    h_global = json.loads((g / "report.json").read_text())["metrics"]["hausdorff_fraction_of_diagonal"]
+    return json.loads((g / "report.json").read_text())["metrics"]
+
+
+def case_elephant_local_persistence():
+    """An organic model at its defaults (its 30-degree creases are mesh noise). The QE's amplitude
+    gathers in a few regions; persistence relative to the local amplitude keeps cells where f is
+    weak, the global rule (--global-persistence) leaves cells many wavelengths wide there. The
+    trunk's tip, where f is 0.002-0.02 of its largest amplitude, keeps its extremum only if the
+    amplitude floor is below that (--amplitude-floor 0.05 caps it: 13% of the diagonal;
+    docs/DESIGN.md "Local persistence")."""
+    out, r = quad_chain("elephant", vibration=True)
+    expect(r["pure_quad"], "elephant: pure quad")
+    expect_equal(r["n_inverted_quads"], 0, "elephant: inverted quads")
+    h_local = r["hausdorff_fraction_of_diagonal"]
+    h_global = msc_onwards(out, "-global", "--global-persistence")["hausdorff_fraction_of_diagonal"]
+    h_floor = msc_onwards(out, "-floor", "--amplitude-floor", "0.05")[
+        "hausdorff_fraction_of_diagonal"]
     print(f"elephant: {r['n_quads']} quads, Hausdorff {h_local:.4f} (local persistence) against "
-          f"{h_global:.4f} (global)")
-    expect(h_local < 0.05, f"elephant Hausdorff {h_local} with local persistence")
+          f"{h_global:.4f} (global) and {h_floor:.4f} (amplitude floor 0.05)")
+    expect(h_local < 0.04, f"elephant Hausdorff {h_local} with local persistence")
     expect(h_global > 2 * h_local, f"elephant: global persistence {h_global} is not worse than "
            f"local {h_local}")
+    expect(h_floor > 2 * h_local, f"elephant: amplitude floor 0.05 {h_floor} is not worse than "
+           f"the default {h_local}")
 
 
 def case_elephant_curvature_density():
     """elephant at its defaults but for --density curvature:1 (r = 1 + kappa, docs/DESIGN.md
-    "Curvature density"): the trunk, a tube thinner than one element at uniform density, gets
-    elements that fit it, and the layout no longer caps it (Hausdorff 13.3% -> 1.7% measured)."""
+    "Curvature density"): the trunk and the legs, tubes about one element thick at uniform
+    density, get elements that fit them (Hausdorff 2.5% -> 1.7% measured)."""
     out_u, uniform = quad_chain("elephant", tag="-uniform", vibration=True)
     out_c, curved = quad_chain("elephant", "--density", "curvature:1", tag="-curvature",
                                vibration=True)
@@ -378,8 +389,8 @@ def case_elephant_curvature_density():
           f"{h_c:.4f} curvature:1 ({uniform['n_quads']} and {curved['n_quads']} quads, "
           f"{curved['n_inverted_quads']} inverted)")
     expect(prep["density_max"] > 4, f"elephant: curvature density max {prep['density_max']}")
-    expect(h_c < 0.03, f"elephant Hausdorff {h_c} with the curvature density")
-    expect(h_c < h_u / 3, f"elephant: curvature density {h_c} against uniform {h_u}")
+    expect(h_c < 0.025, f"elephant Hausdorff {h_c} with the curvature density")
+    expect(h_c < 0.8 * h_u, f"elephant: curvature density {h_c} against uniform {h_u}")
     expect_equal(curved["n_inverted_quads"], 0, "elephant inverted quads, curvature density")
 
 
