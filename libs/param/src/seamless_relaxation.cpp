@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <Eigen/Sparse>
 
+#include "specquad/core/capped_openmp_teams.hpp"
 #include "specquad/core/errors.hpp"
 #include "specquad/param/square_map.hpp"
 
@@ -466,7 +467,10 @@ RelaxationResult seamless_relaxation(const RelaxationInput& in) {
     // AMD alone: on these 2D mesh systems METIS costs more to compute than it saves.
     solver.cholmod().nmethods = 1;
     solver.cholmod().method[0].ordering = CHOLMOD_AMD;
-    solver.compute(sys.H);
+    {
+      const CappedOpenMpTeams capped;  // CHOLMOD's teams of 4 on 2 cores
+      solver.compute(sys.H);
+    }
     if (solver.info() != Eigen::Success)
       throw SolverError("param-relax: the relaxation system (" + std::to_string(sys.H.rows()) +
                         " unknowns) is not positive definite; check the layout for cells with "

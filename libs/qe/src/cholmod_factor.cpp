@@ -9,6 +9,7 @@
 #include <thread>
 #include <type_traits>
 
+#include "specquad/core/capped_openmp_teams.hpp"
 #include "specquad/core/errors.hpp"
 #include "supernodal_solve.hpp"
 
@@ -156,6 +157,7 @@ namespace {
 
 void analyze_view(cholmod_sparse& a, CholmodFactor::State& state) {
   state.free_factor();
+  const CappedOpenMpTeams capped;
   state.factor = cholmod_l_analyze(&a, &state.common);
   if (!state.factor || state.common.status < CHOLMOD_OK)
     throw SolverError("CHOLMOD symbolic analysis of a " + std::to_string(a.nrow) + " x " +
@@ -165,6 +167,7 @@ void analyze_view(cholmod_sparse& a, CholmodFactor::State& state) {
 
 void factorize_view(cholmod_sparse& a, CholmodFactor::State& state, const std::string& label) {
   state.factorized = false;
+  const CappedOpenMpTeams capped;
   const int ok = cholmod_l_factorize(&a, state.factor, &state.common);
   const int status = state.common.status;
   if (!ok || status < CHOLMOD_OK)
