@@ -84,7 +84,7 @@ void fix_coordinate(const Gluing& g, int corner, int point, int comp, double val
   const SquareMap& m = g.corner_map[corner];
   const Eigen::Matrix2d r = m.rotation();
   const int master = std::abs(r(comp, 0)) > 0.5 ? 0 : 1;
-  const double q = (val - m.shift(comp)) / r(comp, master);
+  const double q = (val - m.shift()(comp)) / r(comp, master);
   double& slot = c.value[point](master);
   if (std::isnan(slot))
     slot = q;
@@ -159,7 +159,7 @@ void add_parent(const RelaxationInput& in, const Gluing& g, const Constraints& c
   } else {
     const SquareMap m = g.corner_map[cx].then(to_y);
     e.add(x, w * m.rotation());
-    e.c += w * m.shift;
+    e.c += w * m.shift();
   }
 }
 
@@ -222,7 +222,7 @@ Expansion corner_expansion(const RelaxationInput& in, const Gluing& g, const Con
     for (int j = 0; j < e.n; ++j) out.add(red.unknown[e.point[j]], R * e.R[j]);
     out.c = R * e.c;
   }
-  out.c += m.shift;
+  out.c += m.shift();
   return out;
 }
 
@@ -298,24 +298,51 @@ struct ElementSource {
   }
 };
 
-System allocate(const ElementSource& elements, int n_unknowns) {
-  std::vector<std::vector<int>> nb(n_unknowns);
-  for (int x = 0; x < n_unknowns; ++x) nb[x].push_back(x);
+/// Each unknown's neighbours (itself included): unknowns that share an element, without
+/// duplicates, in rows of `width` slots (row x at x * width, its length in count[x]). False if a
+/// row would need more than `width` slots.
+bool neighbour_rows(const ElementSource& elements, int n_unknowns, int width,
+                    std::vector<int>& slots, std::vector<int>& count) {
+  slots.assign(static_cast<std::size_t>(n_unknowns) * width, 0);
+  count.assign(n_unknowns, 1);
+  for (int x = 0; x < n_unknowns; ++x) slots[static_cast<std::size_t>(x) * width] = x;
+  bool fits = true;
   elements.for_each([&](const Element& el) {
+    if (!fits) return;
     std::array<int, 9> pts{};
     int n = 0;
     for (const Expansion& e : el.corner)
       for (int j = 0; j < e.n; ++j) pts[n++] = e.point[j];
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-        if (pts[i] != pts[j]) nb[pts[i]].push_back(pts[j]);
+    for (int i = 0; i < n; ++i) {
+      int* row = slots.data() + static_cast<std::size_t>(pts[i]) * width;
+      int& len = count[pts[i]];
+      for (int j = 0; j < n; ++j) {
+        if (std::find(row, row + len, pts[j]) != row + len) continue;
+        if (len == width) {
+          fits = false;
+          return;
+        }
+        row[len++] = pts[j];
+      }
+    }
   });
+  return fits;
+}
+
+/// The system's pattern (rows of the unknowns sharing an element) with zero values.
+System allocate(const ElementSource& elements, int n_unknowns) {
+  // About 7 neighbours per unknown on the examples (17 at most on beetle): 24 slots almost always
+  // suffice, and a wider retry covers the rest.
+  std::vector<int> slots, count;
+  int width = 24;
+  while (!neighbour_rows(elements, n_unknowns, width, slots, count)) width *= 2;
   System sys;
   sys.offsets.assign(1, 0);
-  for (auto& l : nb) {
-    std::sort(l.begin(), l.end());
-    l.erase(std::unique(l.begin(), l.end()), l.end());
-    sys.columns.insert(sys.columns.end(), l.begin(), l.end());
+  sys.offsets.reserve(static_cast<std::size_t>(n_unknowns) + 1);
+  for (int x = 0; x < n_unknowns; ++x) {
+    int* row = slots.data() + static_cast<std::size_t>(x) * width;
+    std::sort(row, row + count[x]);
+    sys.columns.insert(sys.columns.end(), row, row + count[x]);
     sys.offsets.push_back(static_cast<int>(sys.columns.size()));
   }
   sys.H.resize(2 * n_unknowns, 2 * n_unknowns);
