@@ -92,15 +92,18 @@ void run(const std::string& dir, int repeats) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Huge pages as every stage, so that floor and stages compare; OpenBLAS keeps its threads.
-  restart_with_huge_pages(argv, false);
+  // Huge pages and one OpenBLAS thread as every stage, so that floor and stages compare. (With
+  // OpenBLAS's two threads the floor gained nothing once CHOLMOD's teams were capped, and their
+  // spinning slowed al-cholmod's two-thread solves 0.06 -> 0.68 s on fandisk.)
+  restart_with_huge_pages(argv, true);
   CLI::App app{
       "bench-qe-floor: times solve-qe's two solvers (al-cholmod, kkt-umfpack) against the floor, "
       "one AMD analysis plus one supernodal numeric Cholesky of H = (L - lambda I)^T (L - lambda "
       "I), on an ops state. Prints one Markdown table row (bench/RESULTS.md, 'solve-qe against "
       "its floor'): vertices, constraints, floor s (analysis / numeric), each solver's best total "
       "s (factor / solve), CG iterations, relative agreement of the two f, al-cholmod / floor; "
-      "the BLAS library on stderr. OpenBLAS keeps its own default thread count.",
+      "the BLAS library on stderr. OpenBLAS runs on one thread, as in the stages, unless "
+      "OPENBLAS_NUM_THREADS is set.",
       "bench-qe-floor"};
   std::string dir;
   int repeats = 3;
