@@ -184,6 +184,7 @@ void run(const Options& o, const std::string& command) {
   mt["max_projection_move"] = projection_move;
   mt["n_corners_pillowed"] = pillowed.size();
   mt["n_doublets_removed"] = doublets.n_removed;
+  mt["n_curve_end_doublets_removed"] = doublets.n_curve_ends_removed;
   mt["n_doublets_kept"] = doublets.n_kept;
   mt["n_curve_doublets_opened"] = doublets.n_curve_opened;
   mt["n_doublet_edge_rotations"] = doublets.n_rotations;

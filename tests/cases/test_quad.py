@@ -242,6 +242,12 @@ def case_rockerarm_runs_through_with_defaults():
     run("subdivide", "--in", out / "param", "--out", cc / "quad", "--levels", "1")
     run("mesh-report", "--in", cc / "quad", "--out", cc / "report.json", "--quiet")
     expect_equal(metrics_report(cc)["n_nonmanifold_edges"], 0, "rockerarm CC1: non-manifold edges")
+    # A doublet at a crease's free end folded two quads over each other; dissolved, the crease
+    # ends one edge earlier (docs/DESIGN.md "Curve-end doublets"): CC1's worst quad 0.150 -> 0.335.
+    q = metrics(out / "quad")
+    expect(q["n_curve_end_doublets_removed"] >= 1, "rockerarm: no doublet at a curve end removed")
+    cc1_min = metrics_report(cc)["min_scaled_jacobian"]
+    expect(cc1_min >= 0.3, f"rockerarm CC1 min scaled Jacobian {cc1_min}")
     check_curve_doublets_opened(out, r, "rockerarm")
 
 
@@ -260,7 +266,8 @@ def check_curve_doublets_opened(out, r, model):
     expect(q["n_curve_doublets_opened"] >= 1, f"{model}: no curve doublet opened")
     expect(q["n_doublet_edge_rotations"] >= q["n_curve_doublets_opened"], f"{model}: rotations")
     expect_equal(metrics(kept / "quad")["n_doublet_edge_rotations"], 0, "rotations with removal off")
-    expect_equal(r["n_quads"], before["n_quads"] - q["n_doublets_removed"], f"{model}: quads")
+    expect_equal(r["n_quads"], before["n_quads"] - q["n_doublets_removed"] -
+                 q["n_curve_end_doublets_removed"], f"{model}: quads")
     expect(interior_valence_2(r) < interior_valence_2(before),
            f"{model}: valence-2 vertices {interior_valence_2(before)} -> {interior_valence_2(r)}")
 
@@ -303,12 +310,14 @@ def check_doublets(out, r, model):
     before = json.loads((kept / "report.json").read_text())["metrics"]
     q = metrics(out / "quad")
     removed, left = q["n_doublets_removed"], q["n_doublets_kept"]
+    ends = q["n_curve_end_doublets_removed"]
     print(f"{model}: {removed} doublets removed, {left} kept (on curves or corners); "
           f"{before['n_quads']} -> {r['n_quads']} quads, inverted {before['n_inverted_quads']} -> "
           f"{r['n_inverted_quads']}")
     expect_equal(metrics(kept / "quad")["n_doublets_removed"], 0, "removed with the option off")
     expect(removed >= 1, f"{model}: n_doublets_removed {removed}")
-    expect_equal(r["n_quads"], before["n_quads"] - removed, f"{model}: one quad fewer per doublet")
+    expect_equal(r["n_quads"], before["n_quads"] - removed - ends,
+                 f"{model}: one quad fewer per doublet")
     expect(interior_valence_2(r) < interior_valence_2(before),
            f"{model}: valence-2 vertices {interior_valence_2(before)} -> {interior_valence_2(r)}")
     fine = out / "r2"

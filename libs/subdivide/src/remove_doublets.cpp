@@ -93,20 +93,64 @@ void merge(EditableQuads& e, const Doublet& d) {
   for (int u : d.merged) e.vertex_quads[u].push_back(d.kept_quad);
 }
 
+/// Per vertex: if it is a corner at which exactly one curve edge ends (a feature curve's free
+/// end inside the surface), the other end of that edge; -1 elsewhere.
+std::vector<int> free_curve_ends(const quadmesh::QuadMesh& m) {
+  std::vector<int> degree(static_cast<std::size_t>(m.V.rows()), 0);
+  std::vector<int> other(static_cast<std::size_t>(m.V.rows()), -1);
+  for (Eigen::Index i = 0; i < m.curve_edges.rows(); ++i)
+    for (int k = 0; k < 2; ++k) {
+      ++degree[m.curve_edges(i, k)];
+      other[m.curve_edges(i, k)] = m.curve_edges(i, 1 - k);
+    }
+  std::vector<int> end(static_cast<std::size_t>(m.V.rows()), -1);
+  for (int c : m.corners)
+    if (degree[c] == 1) end[c] = other[c];
+  return end;
+}
+
+/// Scaled Jacobians of quads given by their vertices, on the positions of one mesh.
+class QuadShape {
+ public:
+  explicit QuadShape(const quadmesh::QuadMesh& m) { probe_.V = m.V; }
+  double operator()(const Quad& q) {
+    probe_.Q.resize(1, 4);
+    probe_.Q << q[0], q[1], q[2], q[3];
+    return scaled_jacobian(probe_, 0);
+  }
+
+ private:
+  quadmesh::QuadMesh probe_;
+};
+
+/// Whether merging the doublet gives a better quad than the worse of its two.
+bool merge_improves(const EditableQuads& e, const Doublet& d, QuadShape& shape) {
+  return shape(d.merged) > std::min(shape(e.quads[d.kept_quad]), shape(e.quads[d.dropped_quad]));
+}
+
 /// Dissolves doublets in passes over the vertices until a pass dissolves none; returns which
-/// vertices went.
+/// vertices went. A doublet at a free curve end (free_end[v] >= 0, a pinned corner) goes too if
+/// the merged quad is better than the worse of the two: its curve then ends one edge earlier, at
+/// free_end[v], which is not dissolved in turn (compact makes it the corner).
 std::vector<char> dissolve_all(EditableQuads& e, const std::vector<char>& pinned,
-                               DoubletRemoval& r) {
+                               std::vector<int> free_end, QuadShape& shape, DoubletRemoval& r) {
   std::vector<char> removed(pinned.size(), 0);
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t v = 0; v < pinned.size(); ++v) {
-      if (pinned[v] || removed[v]) continue;
+      const bool curve_end = free_end[v] >= 0;
+      if ((pinned[v] && !curve_end) || removed[v]) continue;
       const std::optional<Doublet> d = doublet_at(e, static_cast<int>(v));
       if (!d || !can_merge(e, *d)) continue;
+      if (curve_end && !merge_improves(e, *d, shape)) continue;
       merge(e, *d);
       removed[v] = 1;
-      ++r.n_removed;
+      if (curve_end) {
+        ++r.n_curve_ends_removed;
+        free_end[free_end[v]] = -1;  // a one-edge curve keeps its other end
+      } else {
+        ++r.n_removed;
+      }
       changed = true;
     }
   }
@@ -138,9 +182,28 @@ void compact(const EditableQuads& e, const std::vector<char>& removed, quadmesh:
       for (int k = 0; k < 4; ++k) m.Q(row, k) = new_index[e.quads[q][k]];
       ++row;
     }
-  for (Eigen::Index i = 0; i < m.curve_edges.size(); ++i)
-    m.curve_edges.data()[i] = new_index[m.curve_edges.data()[i]];
-  for (int& v : m.corners) v = new_index[v];
+  // A dissolved free curve end takes its curve edge with it; the edge's other end becomes the
+  // curve's end and a corner in its place.
+  std::vector<int> corners;
+  for (int c : m.corners)
+    if (!removed[c]) corners.push_back(new_index[c]);
+  Eigen::Index kept = 0;
+  for (Eigen::Index i = 0; i < m.curve_edges.rows(); ++i) {
+    const int a = m.curve_edges(i, 0), b = m.curve_edges(i, 1);
+    if (removed[a] || removed[b]) {
+      const int end = removed[a] ? b : a;
+      if (std::find(corners.begin(), corners.end(), new_index[end]) == corners.end())
+        corners.push_back(new_index[end]);
+      continue;
+    }
+    m.curve_edges.row(kept) << new_index[a], new_index[b];
+    m.curve_edge_curve(kept) = m.curve_edge_curve(i);
+    ++kept;
+  }
+  m.curve_edges.conservativeResize(kept, 2);
+  m.curve_edge_curve.conservativeResize(kept);
+  m.corners =
+      Eigen::Map<const Eigen::VectorXi>(corners.data(), static_cast<Eigen::Index>(corners.size()));
 }
 
 Quad quad_row(const quadmesh::QuadMesh& m, int q) {
@@ -252,7 +315,9 @@ DoubletRemoval remove_doublets(quadmesh::QuadMesh& mesh) {
   quadmesh::validate(mesh);
   EditableQuads e = editable_quads(mesh);
   DoubletRemoval r;
-  const std::vector<char> removed = dissolve_all(e, pinned_vertices(mesh), r);
+  QuadShape shape(mesh);
+  const std::vector<char> removed =
+      dissolve_all(e, pinned_vertices(mesh), free_curve_ends(mesh), shape, r);
   compact(e, removed, mesh, r);
   open_curve_doublets(mesh, r);
   r.n_kept = 0;

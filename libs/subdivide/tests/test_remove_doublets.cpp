@@ -274,3 +274,58 @@ TEST_CASE("a curve doublet at a corner, or whose rotations are refused, stays", 
   CHECK(r.n_kept == 1);
   CHECK(same(m.Q, before.Q));
 }
+
+TEST_CASE("a doublet at a free curve end is dissolved and its curve ends one edge earlier",
+          "[subdivide]") {
+  // Feature curve 1 runs from the boundary at 5 through the centre 4 to the doublet vertex 9 of
+  // (9,0,1,4), (9,4,3,0), where it ends (a corner with one curve edge).
+  quadmesh::QuadMesh m = grid_with_doublet();
+  m.curve_kind.push_back(quadmesh::CurveKind::Feature);
+  const auto n = m.curve_edges.rows();
+  m.curve_edges.conservativeResize(n + 2, 2);
+  m.curve_edges.row(n) << 5, 4;
+  m.curve_edges.row(n + 1) << 4, 9;
+  m.curve_edge_curve.conservativeResize(n + 2);
+  m.curve_edge_curve.tail(2).setConstant(1);
+  m.vertex_curve(4) = m.vertex_curve(9) = 1;
+  m.corners.conservativeResize(6);
+  m.corners.tail(2) << 5, 9;
+  REQUIRE(valid_and_oriented_up(m));
+  const subdivide::DoubletRemoval r = subdivide::remove_doublets(m);
+  CHECK(r.n_curve_ends_removed == 1);
+  CHECK(r.n_removed == 0);
+  CHECK(r.n_kept == 0);
+  CHECK(quad_set(m) == quad_set(grid(2)));
+  CHECK(valid_and_oriented_up(m));
+  // The curve keeps 5-4 and now ends at 4, which is a corner; 9 is gone.
+  CHECK(m.curve_edges.rows() == n + 1);
+  CHECK(m.curve_edges.row(n) == Eigen::RowVector2i(5, 4));
+  CHECK(m.curve_edge_curve(n) == 1);
+  CHECK(m.vertex_curve(4) == 1);
+  std::vector<int> corners(m.corners.data(), m.corners.data() + m.corners.size());
+  std::sort(corners.begin(), corners.end());
+  CHECK(corners == std::vector<int>{0, 2, 4, 5, 6, 8});
+  CHECK(r.old_vertex == std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8});
+}
+
+TEST_CASE("a one-edge curve with two free ends keeps one of them", "[subdivide]") {
+  // Curve 1 is the single edge 4-9, both ends corners; 9 is the doublet.
+  quadmesh::QuadMesh m = grid_with_doublet();
+  m.curve_kind.push_back(quadmesh::CurveKind::Feature);
+  const auto n = m.curve_edges.rows();
+  m.curve_edges.conservativeResize(n + 1, 2);
+  m.curve_edges.row(n) << 4, 9;
+  m.curve_edge_curve.conservativeResize(n + 1);
+  m.curve_edge_curve(n) = 1;
+  m.vertex_curve(4) = m.vertex_curve(9) = 1;
+  m.corners.conservativeResize(6);
+  m.corners.tail(2) << 4, 9;
+  const subdivide::DoubletRemoval r = subdivide::remove_doublets(m);
+  CHECK(r.n_curve_ends_removed == 1);
+  CHECK(quad_set(m) == quad_set(grid(2)));
+  CHECK(m.curve_edges.rows() == n);  // the curve's one edge is gone
+  CHECK(valid_and_oriented_up(m));
+  std::vector<int> corners(m.corners.data(), m.corners.data() + m.corners.size());
+  std::sort(corners.begin(), corners.end());
+  CHECK(corners == std::vector<int>{0, 2, 4, 6, 8});
+}

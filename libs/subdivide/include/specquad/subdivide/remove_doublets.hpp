@@ -12,7 +12,10 @@ namespace specquad::subdivide {
 
 /// What remove_doublets did.
 struct DoubletRemoval {
-  int n_removed = 0;  ///< doublet vertices dissolved
+  int n_removed = 0;  ///< doublet vertices dissolved (off the curves)
+  /// Doublets dissolved at a free curve end (a corner where one feature curve ends inside the
+  /// surface, with one curve edge and one interior edge): the curve loses that last edge.
+  int n_curve_ends_removed = 0;
   /// Doublets left in the result: their vertex is a curve vertex or a corner, or merging their
   /// quads would give a degenerate quad (a repeated vertex) or one that is already there.
   int n_kept = 0;
@@ -26,7 +29,12 @@ struct DoubletRemoval {
 /// Dissolves the doublets of `mesh` (a valid pure quad mesh) until none can be dissolved. A
 /// doublet is a vertex v in exactly two quads (v,a,b,c) and (v,c,d,a); they become the one quad
 /// (a,b,c,d), with the same orientation, and v is dropped. Vertices that are corners, have a
-/// curve id (vertex_curve >= 0) or are an end of a curve edge are never dissolved. Dissolving
+/// curve id (vertex_curve >= 0) or are an end of a curve edge are never dissolved, except a corner
+/// at which exactly one curve edge ends (a feature curve's free end): there the two quads share
+/// both of the corner's edges and fold over each other or meet at about 180 degrees, so it is
+/// dissolved too when the merged quad's scaled Jacobian beats the worse of the two; its curve
+/// edge is dropped and that edge's other end becomes a corner in its place (never dissolved in
+/// turn). Dissolving
 /// lowers the valence of a and c, so new doublets are dissolved in turn. On return the vertices
 /// are renumbered without gaps (in their old order) and Q, curve_edges, corners and vertex_curve
 /// follow; positions, curve edges, curve ids and corners are otherwise unchanged. Then the curve
