@@ -88,6 +88,32 @@ quadmesh::QuadMesh grid_with_doublet() {
   return m;
 }
 
+/// Appends feature curve number curve_kind.size() through the vertex chain `chain` (its edges,
+/// and the curve id on its vertices; corners are left to the caller); returns the curve's first
+/// edge row.
+Eigen::Index add_feature_curve(quadmesh::QuadMesh& m, const std::vector<int>& chain) {
+  const auto curve = static_cast<int>(m.curve_kind.size());
+  m.curve_kind.push_back(quadmesh::CurveKind::Feature);
+  const auto n = m.curve_edges.rows();
+  const auto k = static_cast<Eigen::Index>(chain.size()) - 1;
+  m.curve_edges.conservativeResize(n + k, 2);
+  m.curve_edge_curve.conservativeResize(n + k);
+  for (Eigen::Index i = 0; i < k; ++i) {
+    m.curve_edges.row(n + i) << chain[i], chain[i + 1];
+    m.curve_edge_curve(n + i) = curve;
+  }
+  for (int v : chain) m.vertex_curve(v) = curve;
+  return n;
+}
+
+/// Appends corners to m.corners.
+void add_corners(quadmesh::QuadMesh& m, const std::vector<int>& corners) {
+  const auto n = m.corners.size();
+  m.corners.conservativeResize(n + static_cast<Eigen::Index>(corners.size()));
+  for (std::size_t i = 0; i < corners.size(); ++i)
+    m.corners(n + static_cast<Eigen::Index>(i)) = corners[i];
+}
+
 }  // namespace
 
 TEST_CASE("a doublet inside a grid is dissolved into the quad it split", "[subdivide]") {
@@ -124,14 +150,8 @@ TEST_CASE("dissolving a doublet renumbers the vertices after it, curves and corn
 TEST_CASE("a doublet on a curve or at a corner is kept", "[subdivide]") {
   quadmesh::QuadMesh m = grid_with_doublet();
   SECTION("on a feature curve (both its edges are curve edges)") {
-    m.curve_kind.push_back(quadmesh::CurveKind::Feature);
-    const auto n = m.curve_edges.rows();
-    m.curve_edges.conservativeResize(n + 2, 2);
-    m.curve_edges.row(n) << 0, 9;
-    m.curve_edges.row(n + 1) << 9, 4;
-    m.curve_edge_curve.conservativeResize(n + 2);
-    m.curve_edge_curve.tail(2).setConstant(1);
-    m.vertex_curve(9) = m.vertex_curve(4) = 1;
+    add_feature_curve(m, {0, 9, 4});
+    m.vertex_curve(0) = 0;  // 0 stays on the boundary curve
   }
   SECTION("with a curve id only") {
     m.vertex_curve(9) = 0;
@@ -280,16 +300,9 @@ TEST_CASE("a doublet at a free curve end is dissolved and its curve ends one edg
   // Feature curve 1 runs from the boundary at 5 through the centre 4 to the doublet vertex 9 of
   // (9,0,1,4), (9,4,3,0), where it ends (a corner with one curve edge).
   quadmesh::QuadMesh m = grid_with_doublet();
-  m.curve_kind.push_back(quadmesh::CurveKind::Feature);
-  const auto n = m.curve_edges.rows();
-  m.curve_edges.conservativeResize(n + 2, 2);
-  m.curve_edges.row(n) << 5, 4;
-  m.curve_edges.row(n + 1) << 4, 9;
-  m.curve_edge_curve.conservativeResize(n + 2);
-  m.curve_edge_curve.tail(2).setConstant(1);
-  m.vertex_curve(4) = m.vertex_curve(9) = 1;
-  m.corners.conservativeResize(6);
-  m.corners.tail(2) << 5, 9;
+  const Eigen::Index n = add_feature_curve(m, {5, 4, 9});
+  m.vertex_curve(5) = 0;  // 5 stays on the boundary curve
+  add_corners(m, {5, 9});
   REQUIRE(valid_and_oriented_up(m));
   const subdivide::DoubletRemoval r = subdivide::remove_doublets(m);
   CHECK(r.n_curve_ends_removed == 1);
@@ -311,15 +324,8 @@ TEST_CASE("a doublet at a free curve end is dissolved and its curve ends one edg
 TEST_CASE("a one-edge curve with two free ends keeps one of them", "[subdivide]") {
   // Curve 1 is the single edge 4-9, both ends corners; 9 is the doublet.
   quadmesh::QuadMesh m = grid_with_doublet();
-  m.curve_kind.push_back(quadmesh::CurveKind::Feature);
-  const auto n = m.curve_edges.rows();
-  m.curve_edges.conservativeResize(n + 1, 2);
-  m.curve_edges.row(n) << 4, 9;
-  m.curve_edge_curve.conservativeResize(n + 1);
-  m.curve_edge_curve(n) = 1;
-  m.vertex_curve(4) = m.vertex_curve(9) = 1;
-  m.corners.conservativeResize(6);
-  m.corners.tail(2) << 4, 9;
+  const Eigen::Index n = add_feature_curve(m, {4, 9});
+  add_corners(m, {4, 9});
   const subdivide::DoubletRemoval r = subdivide::remove_doublets(m);
   CHECK(r.n_curve_ends_removed == 1);
   CHECK(quad_set(m) == quad_set(grid(2)));
