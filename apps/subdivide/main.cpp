@@ -46,6 +46,15 @@ param::CellParameterisation read_parameterisation(const store::StateReader& s) {
   return p;
 }
 
+/// param-relax's nodes: positions and their places on the prep surface.
+subdivide::LayoutNodes read_nodes(const store::StateReader& s) {
+  subdivide::LayoutNodes nodes;
+  nodes.position = store::npy_to_matrix<double>(s.read_array("node_position"));
+  nodes.face = store::npy_to_matrix<std::int32_t>(s.read_array("node_face")).reshaped();
+  nodes.bary = store::npy_to_matrix<double>(s.read_array("node_bary"));
+  return nodes;
+}
+
 /// The prep surface and its curves, for projecting new vertices back onto them.
 subdivide::ProjectionTarget projection_target(const param::LayoutContext& ctx,
                                               const spatial::TriangleQuery& surface) {
@@ -121,12 +130,15 @@ void run(const Options& o, const std::string& command) {
   const auto msc = param_state.find_upstream("extract-msc");
   if (!msc) throw InvalidInput(o.in + ": no extract-msc state upstream of it");
   const param::LayoutContext ctx = param::read_layout_context(*msc);
-  const param::CellParameterisation p = read_parameterisation(param_state);
-  const Eigen::MatrixXd nodes =
-      store::npy_to_matrix<double>(param_state.read_array("node_position"));
-  timer.start("resample");
   const int n = o.resample > 0 ? o.resample : 1;
   const std::vector<int> pillowed = reflex_cells(ctx, o.pillow_angle);
+  // The parameterisation (80 MB on beetle) is sampled only between the nodes: not at all for the
+  // layout itself without pillows.
+  const param::CellParameterisation p = n > 1 || !pillowed.empty()
+                                            ? read_parameterisation(param_state)
+                                            : param::CellParameterisation{};
+  const subdivide::LayoutNodes nodes = read_nodes(param_state);
+  timer.start("resample");
   subdivide::SurfacePoints points;
   quadmesh::QuadMesh m = subdivide::resample_layout(ctx, p, nodes, n, &points, pillowed);
   timer.start("doublets");

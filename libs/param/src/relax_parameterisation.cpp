@@ -175,13 +175,6 @@ ParamLocator::Hit at_point(const LayoutContext& ctx, int x) {
   return h;
 }
 
-ParamLocator::Hit locate_node(const ParamLocator& locator, const LayoutContext& ctx, int node) {
-  for (const auto& [c, k] : ctx.node_cells[node])
-    if (ctx.patches.cells[c].valid && ctx.layout.corner(c, k) == ctx.layout.node_point[node])
-      return locator.locate(c, square_corner(k));
-  return {};
-}
-
 RelaxedParameterisation relax_parameterisation(const LayoutContext& ctx, const RelaxOptions& o,
                                                PhaseTimer* timer) {
   auto phase = [&](const char* name) {

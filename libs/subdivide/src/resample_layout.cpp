@@ -122,20 +122,10 @@ int grid_vertex(Builder& b, int c, int i, int j) {
   return b.sample(c, Eigen::Vector2d(static_cast<double>(i) / n, static_cast<double>(j) / n), -1);
 }
 
-void add_nodes(Builder& b, const Eigen::MatrixXd& node_position) {
-  const auto& ctx = b.ctx;
-  const param::ParamLocator& loc = b.locator;
-  for (Eigen::Index node = 0; node < node_position.rows(); ++node) {
-    const param::ParamLocator::Hit h = param::locate_node(loc, ctx, static_cast<int>(node));
-    const Eigen::Vector3d w =
-        h.triangle >= 0 ? Eigen::Vector3d(h.weights.cwiseMax(0.0) / h.weights.cwiseMax(0.0).sum())
-                        : Eigen::Vector3d(1, 0, 0);
-    const int f = h.triangle >= 0 ? h.triangle / 6 : 0;
-    const Eigen::Vector3d bary =
-        h.triangle >= 0 ? ctx.bs.face_coordinates(h.triangle, w) : Eigen::Vector3d(1, 0, 0);
-    b.node_vertex.push_back(
-        b.add(node_position.row(node).transpose(), f, bary, ctx.node_curve(node)));
-  }
+void add_nodes(Builder& b, const LayoutNodes& nodes) {
+  for (Eigen::Index node = 0; node < nodes.position.rows(); ++node)
+    b.node_vertex.push_back(b.add(nodes.position.row(node).transpose(), nodes.face(node),
+                                  nodes.bary.row(node).transpose(), b.ctx.node_curve(node)));
 }
 
 /// The corner quad of cell c at its corner 0, (0,0)-(1/n,1/n) in the cell's square, pillowed:
@@ -173,12 +163,14 @@ void add_curve_edges(const Builder& b, const std::vector<std::array<int, 3>>& ed
 
 quadmesh::QuadMesh resample_layout(const param::LayoutContext& ctx,
                                    const param::CellParameterisation& param,
-                                   const Eigen::MatrixXd& node_position, int n,
-                                   SurfacePoints* points, const std::vector<int>& pillow_cells) {
+                                   const LayoutNodes& nodes, int n, SurfacePoints* points,
+                                   const std::vector<int>& pillow_cells) {
   if (n < 1) throw InvalidInput("subdivide: --resample must be at least 1");
   Builder b{ctx, param::ParamLocator(ctx.bs, ctx.patches, param), n, {}, {}, {}, {}, 0, 0.0, {}, {},
             0};
-  add_nodes(b, node_position);
+  if (nodes.face.size() != nodes.position.rows() || nodes.bary.rows() != nodes.position.rows())
+    throw InvalidInput("subdivide: node_face and node_bary must have a row per node");
+  add_nodes(b, nodes);
   const auto n_cells = static_cast<int>(ctx.patches.cells.size());
   std::vector<std::array<int, 4>> quads;
   std::vector<std::array<int, 3>> curve_edges;  // (a, b, curve), each once

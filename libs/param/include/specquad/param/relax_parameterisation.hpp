@@ -70,10 +70,6 @@ RelaxedParameterisation relax_parameterisation(const LayoutContext& ctx, const R
 /// Mean distance between the two nodes of an arc (normalised units).
 double mean_arc_chord(const LayoutContext& ctx);
 
-/// Where a node sits in the parameterisation: the corner of a valid cell at it (no hit if every
-/// cell at the node is invalid).
-ParamLocator::Hit locate_node(const ParamLocator& locator, const LayoutContext& ctx, int node);
-
 /// A hit exactly on subdivision point x (any small triangle with that corner).
 ParamLocator::Hit at_point(const LayoutContext& ctx, int x);
 

@@ -19,16 +19,24 @@ struct SurfacePoints {
   int n_interpolated = 0;
 };
 
-/// Samples the parameterisation. `node_position` (#nodes x 3, normalised) are param-relax's
-/// relaxed nodes. The mesh is returned in normalised coordinates with its curve edges, curve
+/// param-relax's relaxed nodes: positions (#nodes x 3, normalised) and where they lie on the prep
+/// surface (face, barycentric coordinates), from the same point location.
+struct LayoutNodes {
+  Eigen::MatrixXd position;
+  Eigen::VectorXi face;
+  Eigen::MatrixXd bary;
+};
+
+/// Samples the parameterisation at the grid points between the nodes (none when n = 1 and no
+/// cell is pillowed: `param` may then be empty, and subdivide does not read it). The mesh is
+/// returned in normalised coordinates with its curve edges, curve
 /// ids, kinds and corners; `points` says where each vertex lies. Quad c * n * n + j * n + i is
 /// grid square (i, j) of cell c. For every cell in `pillow_cells` (reflex_corners.hpp) the grid
 /// quad at its corner 0 is pillowed: it becomes an inner quad, sampled inside it, joined to its
 /// four sides by four more quads, which are appended after the grid quads.
 quadmesh::QuadMesh resample_layout(const param::LayoutContext& ctx,
                                    const param::CellParameterisation& param,
-                                   const Eigen::MatrixXd& node_position, int n,
-                                   SurfacePoints* points = nullptr,
+                                   const LayoutNodes& nodes, int n, SurfacePoints* points = nullptr,
                                    const std::vector<int>& pillow_cells = {});
 
 /// Maps a mesh from normalised to input coordinates with a 4x4 homogeneous matrix.
