@@ -17,11 +17,9 @@ struct Paths {
   std::string in, out;
 };
 
-/// Where f is below `amplitude_floor` of its largest local amplitude, persistence is measured as
-/// if the amplitude were that: f there is too weak to trust its smallest wiggles.
-struct AmplitudeOptions {
-  double amplitude_floor = 0.001;
-};
+/// Default of --amplitude-floor: where f is below this fraction of its largest local amplitude,
+/// persistence is measured as if the amplitude were this (docs/DESIGN.md "Local persistence").
+constexpr double kDefaultAmplitudeFloor = 0.001;
 
 void print_summary(const store::Json& m) {
   log_info("extract-msc: " + std::to_string(m["n_minima"].get<int>()) + " minima, " +
@@ -34,7 +32,7 @@ void print_summary(const store::Json& m) {
   for (const auto& w : m["warnings"]) log_warning("extract-msc: " + w.get<std::string>());
 }
 
-void run(const Paths& p, const msc::MscOptions& o, const AmplitudeOptions& a,
+void run(const Paths& p, const msc::MscOptions& o, double amplitude_floor,
          const std::string& command) {
   PhaseTimer timer("extract-msc");
   timer.start("read states");
@@ -49,7 +47,7 @@ void run(const Paths& p, const msc::MscOptions& o, const AmplitudeOptions& a,
   const double lambda = qe.metrics().value("lambda", 0.0);
   const int rings = msc::wavelength_rings(in.complex, in.V, lambda);
   const Eigen::VectorXd amplitude =
-      msc::relative_local_amplitude(in.complex, in.f, rings, a.amplitude_floor);
+      msc::relative_local_amplitude(in.complex, in.f, rings, amplitude_floor);
   timer.start("morse-smale complex");
   const msc::MorseSmaleComplex complex =
       msc::morse_smale_complex(in.complex, in.f, o, &amplitude, &in.V);
@@ -58,7 +56,7 @@ void run(const Paths& p, const msc::MscOptions& o, const AmplitudeOptions& a,
                            store::Json{{"persistence", o.persistence},
                                        {"repair", o.repair},
                                        {"local_persistence", o.local_persistence},
-                                       {"amplitude_floor", a.amplitude_floor}});
+                                       {"amplitude_floor", amplitude_floor}});
   state.add_input_state("qe", qe);
   msc::write_msc_state(in, complex, state);
   state.metrics()["amplitude_rings"] = rings;
@@ -79,7 +77,7 @@ int main(int argc, char** argv) {
       "extract-msc"};
   Paths paths;
   msc::MscOptions options;
-  AmplitudeOptions amplitude;
+  double amplitude_floor = kDefaultAmplitudeFloor;
   app.add_option("--in", paths.in, "Input state (solve-qe or enhance-vibration)")->required();
   app.add_option("--out", paths.out, "Output msc state directory (written atomically)")->required();
   app.add_option("--persistence", options.persistence,
@@ -90,9 +88,9 @@ int main(int argc, char** argv) {
   app.add_flag("--local-persistence,!--global-persistence", options.local_persistence,
                "Measure persistence against the range of f near the pair (its largest |f| within "
                "one wavelength, relative to the largest anywhere, at least --amplitude-floor) "
-               "instead of the "
-               "global range alone, so weakly vibrating regions keep their cells (default on)");
-  app.add_option("--amplitude-floor", amplitude.amplitude_floor,
+               "instead of the global range alone, so weakly vibrating regions keep their cells "
+               "(default on)");
+  app.add_option("--amplitude-floor", amplitude_floor,
                  "The smallest relative local amplitude the local persistence assumes: where f "
                  "is weaker than this fraction of the largest amplitude, pairs are measured as if "
                  "it were this")
@@ -103,5 +101,5 @@ int main(int argc, char** argv) {
                "arcs (default on)");
   add_common_options(app);
   return stage_main(app, argc, argv,
-                    [&] { run(paths, options, amplitude, command_line(argc, argv)); });
+                    [&] { run(paths, options, amplitude_floor, command_line(argc, argv)); });
 }
