@@ -17,6 +17,7 @@
 #include "specquad/subdivide/reflex_corners.hpp"
 #include "specquad/subdivide/remove_doublets.hpp"
 #include "specquad/subdivide/resample_layout.hpp"
+#include "specquad/subdivide/surface_places.hpp"
 
 using namespace specquad;
 
@@ -149,6 +150,7 @@ void run(const Options& o, const std::string& command) {
   bool untangled_between = false;
   subdivide::ChordBalance chords;
   subdivide::CurveAlignment alignment;
+  subdivide::SurfacePlaces places;
   {
     const spatial::TriangleQuery surface(ctx.V, ctx.F);
     const subdivide::ProjectionTarget target = projection_target(ctx, surface);
@@ -166,6 +168,10 @@ void run(const Options& o, const std::string& command) {
     untangled_between = refined.untangled_between;
     chords = refined.chords;
     alignment = refined.alignment;
+    // Where each final vertex lies, after every move; the layout's places are hints only (new
+    // Catmull-Clark vertices have none).
+    places =
+        subdivide::surface_places(surface, m.V, o.levels == 0 ? points.face : Eigen::VectorXi{});
   }
   subdivide::to_input_coordinates(ctx.to_input, m);
 
@@ -181,10 +187,10 @@ void run(const Options& o, const std::string& command) {
                                        {"align_quality", o.align_quality}});
   state.add_input_state("param", param_state);
   write_outputs(m, state);
-  if (o.levels == 0) {
-    state.write_array("vertex_face", store::matrix_to_npy<std::int32_t>(points.face));
-    state.write_array("vertex_bary", store::matrix_to_npy<double>(points.bary));
-  }
+  state.write_array("vertex_face", store::matrix_to_npy<std::int32_t>(places.face));
+  state.write_array("vertex_bary", store::matrix_to_npy<double>(places.bary));
+  // Lengths in input units (the normalising map is a similarity).
+  const double to_input_scale = ctx.to_input.block<3, 1>(0, 0).norm();
   auto& mt = state.metrics();
   mt["n_vertices"] = m.V.rows();
   mt["n_quads"] = m.Q.rows();
@@ -194,6 +200,7 @@ void run(const Options& o, const std::string& command) {
   mt["worst_sample_miss"] = points.worst_miss;
   mt["n_samples_interpolated"] = points.n_interpolated;
   mt["max_projection_move"] = projection_move;
+  mt["max_vertex_surface_distance"] = places.max_distance * to_input_scale;
   mt["n_corners_pillowed"] = pillowed.size();
   mt["n_doublets_removed"] = doublets.n_removed;
   mt["n_curve_end_doublets_removed"] = doublets.n_curve_ends_removed;
@@ -208,8 +215,6 @@ void run(const Options& o, const std::string& command) {
   mt["n_patches_optimised"] = untangled.n_patches;
   mt["untangle_moves_curves_held"] = settled.n_moves;
   mt["untangled_between_levels"] = untangled_between;
-  // The chord gaps in input units (the normalising map is a similarity).
-  const double to_input_scale = ctx.to_input.block<3, 1>(0, 0).norm();
   mt["n_alignment_slides"] = alignment.n_moves;
   mt["curve_alignment_before_slides"] = alignment.aligned_before;
   mt["curve_alignment"] = alignment.aligned_after;

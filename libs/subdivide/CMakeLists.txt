@@ -10,7 +10,8 @@ add_library(specquad_subdivide
   src/curve_polyline.cpp
   src/curve_slide.cpp
   src/remove_doublets.cpp
-  src/reflex_corners.cpp)
+  src/reflex_corners.cpp
+  src/surface_places.cpp)
 target_include_directories(specquad_subdivide PUBLIC include)
 target_link_libraries(specquad_subdivide PUBLIC specquad_param specquad_spatial specquad_quadmesh specquad_core
   Eigen3::Eigen)

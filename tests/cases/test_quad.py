@@ -55,6 +55,30 @@ def square_boundary_distance(out):
     return worst
 
 
+def check_surface_places(out, model):
+    """vertex_face/vertex_bary put every final vertex where it is: the barycentric point of its
+    prep face, mapped by prep's transform, is the vertex (1e-9 of the normalised box)."""
+    _, _, pv = load_npy(out / "prep" / "V.npy")
+    _, _, pf = load_npy(out / "prep" / "F.npy")
+    _, _, t = load_npy(out / "prep" / "transform.npy")
+    _, _, qv = load_npy(out / "quad" / "V.npy")
+    _, (nv,), face = load_npy(out / "quad" / "vertex_face.npy")
+    _, _, bary = load_npy(out / "quad" / "vertex_bary.npy")
+    worst = 0.0
+    for v in range(nv):
+        f = face[v]
+        expect(0 <= f < len(pf) // 3, f"{model}: vertex {v} has no prep face ({f})")
+        w = bary[3 * v:3 * v + 3]
+        expect(min(w) >= -1e-12 and abs(sum(w) - 1) < 1e-12, f"{model}: vertex {v} weights {w}")
+        for i in range(3):
+            placed = sum(w[k] * pv[3 * pf[3 * f + k] + i] for k in range(3))
+            normalised = sum(t[4 * i + j] * qv[3 * v + j] for j in range(3)) + t[4 * i + 3]
+            worst = max(worst, abs(placed - normalised))
+    expect(worst < 1e-9, f"{model}: a vertex is {worst} (normalised) from its surface place")
+    expect(metrics(out / "quad")["max_vertex_surface_distance"] < 1e-9,
+           f"{model}: max_vertex_surface_distance")
+
+
 def check_square(levels_args, expected_quads, tag):
     k = 4 * math.pi
     out, r = quad_chain("square", "--lambda", -k * k, tag=tag, subdivide_args=levels_args)
@@ -68,6 +92,7 @@ def check_square(levels_args, expected_quads, tag):
     expect_equal(p["n_singular_points"], 0, "square: singular points of the parameterisation")
     expect(p["distortion_mean"] < 1.05, f"square: mean distortion {p['distortion_mean']}")
     expect_equal(p["n_flipped_triangles"], 0, "square: flipped triangles")
+    check_surface_places(out, "square" + tag)
 
 
 def case_square_64_quads():
@@ -94,6 +119,7 @@ def case_star_quality_targets():
     expect(r["min_scaled_jacobian"] >= 0.3, f"star min scaled Jacobian {r['min_scaled_jacobian']}")
     p = metrics(out / "param")
     expect(p["n_cells_parameterised"] >= 0.95 * p["n_cells"], "star: cells parameterised")
+    check_surface_places(out, "star")  # after untangling and the curve slides
 
 
 def case_fandisk_featuredist_targets():
