@@ -55,6 +55,10 @@ RESAMPLE ?= 1
 UNTANGLE ?= 1
 # subdivide: DOUBLETS=0 keeps the layout's interior valence-2 vertices (two quads sharing two edges)
 DOUBLETS ?= 1
+# subdivide: ROTATIONS=0 keeps the layout's edges; else edges turn where that cancels irregular
+# vertices, if the quads around keep a scaled Jacobian of ROTATION_QUALITY and stay on the surface
+ROTATIONS ?= 1
+ROTATION_QUALITY ?= 0.3
 # subdivide: a layout cell alone in more than PILLOW_ANGLE degrees at a corner gets its corner pillowed (360: never)
 PILLOW_ANGLE ?= 180
 # subdivide: CHORDS=0 leaves curve vertices where the layout put them; else they slide along their
@@ -88,6 +92,7 @@ RENDER_ARGS := --up $(RENDER_UP) --view $(RENDER_VIEW)
 QUAD_ARGS := --resample $(RESAMPLE) $(if $(filter-out 0,$(SUBDIV)),--levels $(SUBDIV)) \
   $(if $(filter 0 no false,$(UNTANGLE)),--no-untangle) \
   $(if $(filter 0 no false,$(DOUBLETS)),--no-doublet-removal) --pillow-angle $(PILLOW_ANGLE) \
+  $(if $(filter 0 no false,$(ROTATIONS)),--no-singularity-rotations) --rotation-quality $(ROTATION_QUALITY) \
   $(if $(filter 0 no false,$(CHORDS)),--no-chord-balance) --chord-quality $(CHORD_QUALITY) \
   $(if $(filter 0 no false,$(ALIGN)),--no-curve-align) --align-quality $(ALIGN_QUALITY)
 
@@ -98,5 +103,5 @@ help:
 	@echo "  LAMBDA=$(LAMBDA)  QUADS=$(QUADS)  DENSITY=$(DENSITY)  FEATURES=$(FEATURES)"
 	@echo "  FEATURE_ANGLE=$(FEATURE_ANGLE)  CORNER_ANGLE=$(CORNER_ANGLE)  MIN_FRAGMENT=$(MIN_FRAGMENT)  MIN_FEATURE_QUADS=$(MIN_FEATURE_QUADS)  CORNER_WINDOW=$(CORNER_WINDOW)  MIN_FEATURE_SEPARATION=$(MIN_FEATURE_SEPARATION)  MIN_REGION_QUADS=$(MIN_REGION_QUADS)"
 	@echo "  STENCIL_CONDITION=$(STENCIL_CONDITION)  DEPENDENCE_TOL=$(DEPENDENCE_TOL)  CURVE_FIT_RADIUS=$(CURVE_FIT_RADIUS)  SOLVER=$(SOLVER)  QE_MODE=$(QE_MODE)  PERSISTENCE=$(PERSISTENCE)  AMPLITUDE_FLOOR=$(AMPLITUDE_FLOOR)"
-	@echo "  REFINE=$(REFINE)  REFINE_MU=$(REFINE_MU)  REPAIR=$(REPAIR)  VIB_ITERS=$(VIB_ITERS)  VIB_OMEGA=$(VIB_OMEGA)  VIB_XI=$(VIB_XI)  VIB_STEP_TOL=$(VIB_STEP_TOL)  RELAX=$(RELAX)  SUBDIV=$(SUBDIV)  RESAMPLE=$(RESAMPLE)  UNTANGLE=$(UNTANGLE)  DOUBLETS=$(DOUBLETS)  PILLOW_ANGLE=$(PILLOW_ANGLE)  CHORDS=$(CHORDS)  CHORD_QUALITY=$(CHORD_QUALITY)  ALIGN=$(ALIGN)  ALIGN_QUALITY=$(ALIGN_QUALITY)  RENDER_UP=$(RENDER_UP)  RENDER_VIEW=$(RENDER_VIEW)"
+	@echo "  REFINE=$(REFINE)  REFINE_MU=$(REFINE_MU)  REPAIR=$(REPAIR)  VIB_ITERS=$(VIB_ITERS)  VIB_OMEGA=$(VIB_OMEGA)  VIB_XI=$(VIB_XI)  VIB_STEP_TOL=$(VIB_STEP_TOL)  RELAX=$(RELAX)  SUBDIV=$(SUBDIV)  RESAMPLE=$(RESAMPLE)  UNTANGLE=$(UNTANGLE)  DOUBLETS=$(DOUBLETS)  ROTATIONS=$(ROTATIONS)  ROTATION_QUALITY=$(ROTATION_QUALITY)  PILLOW_ANGLE=$(PILLOW_ANGLE)  CHORDS=$(CHORDS)  CHORD_QUALITY=$(CHORD_QUALITY)  ALIGN=$(ALIGN)  ALIGN_QUALITY=$(ALIGN_QUALITY)  RENDER_UP=$(RENDER_UP)  RENDER_VIEW=$(RENDER_VIEW)"
 	@echo "Targets: all (default), $(STATE)/<stage> for stage in $(STAGES), test, build, deps, clean"

@@ -17,7 +17,9 @@
 #include "specquad/subdivide/reflex_corners.hpp"
 #include "specquad/subdivide/remove_doublets.hpp"
 #include "specquad/subdivide/resample_layout.hpp"
+#include "specquad/subdivide/rotate_singularities.hpp"
 #include "specquad/subdivide/surface_places.hpp"
+#include "specquad/subdivide/untangle.hpp"
 
 using namespace specquad;
 
@@ -25,10 +27,12 @@ namespace {
 
 struct Options {
   std::string in, out;
-  int resample = 0;             ///< N x N samples per cell; 0 = not asked for
-  int levels = 0;               ///< Catmull-Clark levels
-  bool untangle = true;         ///< repair inverted / badly shaped quads locally
-  bool doublet_removal = true;  ///< dissolve interior valence-2 vertices of the layout
+  int resample = 0;               ///< N x N samples per cell; 0 = not asked for
+  int levels = 0;                 ///< Catmull-Clark levels
+  bool untangle = true;           ///< repair inverted / badly shaped quads locally
+  bool doublet_removal = true;    ///< dissolve interior valence-2 vertices of the layout
+  bool rotations = true;          ///< rotate layout edges to cancel irregular vertices
+  double rotation_quality = 0.3;  ///< ... keeping the quads near them at least this good
   bool curve_align = true;      ///< slide curve vertices onto the curves' bends (feature alignment)
   bool chord_balance = true;    ///< slide curve vertices along their curves to shorten chord gaps
   double chord_quality = 0.5;   ///< ... keeping every quad at min(its scaled Jacobian, this)
@@ -100,6 +104,28 @@ subdivide::DoubletRemoval remove_layout_doublets(const Options& o, int n, quadme
   return r;
 }
 
+/// Rotates the layout's edges to cancel irregular vertices when asked and the mesh is the layout
+/// itself (n == 1), like the doublet removal. The layout is untangled first (unless untangling is
+/// off): before, parts of it are folded (17 inverted quads on elephant), and a rotation is judged
+/// by the shape of its quads.
+subdivide::SingularityRotation rotate_layout_singularities(
+    const Options& o, int n, const subdivide::ProjectionTarget& target, quadmesh::QuadMesh& m,
+    PhaseTimer& timer) {
+  if (!o.rotations || n > 1) return {};
+  if (o.untangle) {
+    timer.start("layout untangling");
+    subdivide::untangle(target, m);
+  }
+  timer.start("singularity rotations");
+  subdivide::SingularityRotationOptions options;
+  options.min_quality = o.rotation_quality;
+  const subdivide::SingularityRotation r = subdivide::rotate_singularities(target, m, options);
+  log_info("subdivide: " + std::to_string(r.n_rotations) +
+           " edge rotations: " + std::to_string(r.n_before) + " -> " + std::to_string(r.n_after) +
+           " irregular vertices in the layout");
+  return r;
+}
+
 /// The cells alone in a sector wider than `degrees` at a corner (reflex_corners.hpp), logged.
 std::vector<int> reflex_cells(const param::LayoutContext& ctx, double degrees) {
   std::vector<int> cells;
@@ -151,11 +177,13 @@ void run(const Options& o, const std::string& command) {
   subdivide::ChordBalance chords;
   subdivide::CurveAlignment alignment;
   subdivide::SurfacePlaces places;
+  subdivide::SingularityRotation rotated;
   {
     const spatial::TriangleQuery surface(ctx.V, ctx.F);
     const subdivide::ProjectionTarget target = projection_target(ctx, surface);
-    timer.start("catmull-clark, projection and untangling");
     if (points.n_interpolated > 0) projection_move = subdivide::project_onto_input(target, m);
+    rotated = rotate_layout_singularities(o, n, target, m, timer);
+    timer.start("catmull-clark, projection and untangling");
     subdivide::RefinedMesh refined =
         subdivide::refine_and_untangle(target, m,
                                        {o.levels, o.untangle ? 20 : 0, o.curve_align,
@@ -180,6 +208,8 @@ void run(const Options& o, const std::string& command) {
                                        {"levels", o.levels},
                                        {"untangle", o.untangle},
                                        {"doublet_removal", o.doublet_removal},
+                                       {"singularity_rotations", o.rotations},
+                                       {"rotation_quality", o.rotation_quality},
                                        {"pillow_angle", o.pillow_angle},
                                        {"curve_align", o.curve_align},
                                        {"chord_balance", o.chord_balance},
@@ -207,6 +237,9 @@ void run(const Options& o, const std::string& command) {
   mt["n_doublets_kept"] = doublets.n_kept;
   mt["n_curve_doublets_opened"] = doublets.n_curve_opened;
   mt["n_doublet_edge_rotations"] = doublets.n_rotations;
+  mt["n_singularity_rotations"] = rotated.n_rotations;
+  mt["n_singularities_before_rotations"] = rotated.n_before;
+  mt["n_singularities_after_rotations"] = rotated.n_after;
   mt["untangle_moves"] = untangled.n_moves;
   mt["min_scaled_jacobian_before_untangle"] = untangled.min_before;
   mt["min_scaled_jacobian"] = final_quality.worst;  // of the final mesh
@@ -271,6 +304,18 @@ int main(int argc, char** argv) {
                "that is not on a curve nor a corner (its two quads become one), repeatedly, and "
                "open those on a curve by rotating a neighbour's edge onto them from each side; "
                "only on the layout itself (--resample 1) (default on)");
+  app.add_flag("--singularity-rotations,!--no-singularity-rotations", o.rotations,
+               "After the doublets, around each irregular vertex of the layout try every sequence "
+               "of at most two rotations of non-curve edges (an edge's two quads re-split along "
+               "another diagonal of their hexagon; corners keep their edges) and keep the one that "
+               "brings the valences nearest to regular, after smoothing the vertices around it, "
+               "if its quads keep a scaled Jacobian of --rotation-quality; only on the layout "
+               "itself (--resample 1) (default on)");
+  app.add_option("--rotation-quality", o.rotation_quality,
+                 "The scaled Jacobian every quad a kept rotation reshapes must reach (or the worst "
+                 "of them before, if lower)")
+      ->capture_default_str()
+      ->check(cli::closed(0.0, 1.0, "scaled Jacobian"));
   app.add_option("--pillow-angle", o.pillow_angle,
                  "Where one layout cell alone fills more than this many degrees of the surface "
                  "between two curves at a corner, pillow its corner quad (an inner quad joined to "

@@ -11,7 +11,8 @@ add_library(specquad_subdivide
   src/curve_slide.cpp
   src/remove_doublets.cpp
   src/reflex_corners.cpp
-  src/surface_places.cpp)
+  src/surface_places.cpp
+  src/rotate_singularities.cpp)
 target_include_directories(specquad_subdivide PUBLIC include)
 target_link_libraries(specquad_subdivide PUBLIC specquad_param specquad_spatial specquad_quadmesh specquad_core
   Eigen3::Eigen)

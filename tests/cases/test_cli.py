@@ -51,6 +51,8 @@ OPTIONS = {
         "--doublet-removal": None, "--no-doublet-removal": None, "--pillow-angle": "degrees",
         "--chord-balance": None, "--no-chord-balance": None, "--chord-quality": "scaled Jacobian",
         "--curve-align": None, "--no-curve-align": None, "--align-quality": "scaled Jacobian",
+        "--singularity-rotations": None, "--no-singularity-rotations": None,
+        "--rotation-quality": "scaled Jacobian",
     },
     "mesh-report": {"--in": None, "--mesh": None, "--prep": None, "--out": None},
     "render": {
@@ -207,6 +209,7 @@ BAD_VALUES = [
     ("subdivide", "--resample", "65", ["[0, 64] quads per cell side"]),
     ("subdivide", "--levels", "-1", ["[0, 6] levels"]),
     ("subdivide", "--levels", "7", ["[0, 6] levels"]),
+    ("subdivide", "--rotation-quality", "1.5", ["[0, 1] scaled Jacobian"]),
     ("render", "--what", "cake", ["{qe,density,msc,quad}"]),
     ("render", "--up", "w", ["{x,y,z}"]),
     ("render", "--supersample", "0", ["[1, 4] samples per pixel"]),

@@ -120,6 +120,13 @@ def case_star_quality_targets():
     p = metrics(out / "param")
     expect(p["n_cells_parameterised"] >= 0.95 * p["n_cells"], "star: cells parameterised")
     check_surface_places(out, "star")  # after untangling and the curve slides
+    # The edge rotations count irregular vertices as mesh-report does, and lower them (36 -> 26).
+    q = metrics(out / "quad")
+    expect_equal(q["n_singularities_after_rotations"], r["n_singularities"],
+                 "star: singularities after the rotations against mesh-report's")
+    expect(q["n_singularities_after_rotations"] <= q["n_singularities_before_rotations"] - 6,
+           f"star: rotations {q['n_singularities_before_rotations']} -> "
+           f"{q['n_singularities_after_rotations']} singularities")
 
 
 def case_fandisk_featuredist_targets():
