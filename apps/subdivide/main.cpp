@@ -105,21 +105,30 @@ subdivide::DoubletRemoval remove_layout_doublets(const Options& o, int n, quadme
 }
 
 /// Rotates the layout's edges to cancel irregular vertices when asked and the mesh is the layout
-/// itself (n == 1), like the doublet removal. The layout is untangled first (unless untangling is
-/// off): before, parts of it are folded (17 inverted quads on elephant), and a rotation is judged
-/// by the shape of its quads.
+/// itself (n == 1), like the doublet removal. The rotations are chosen on an untangled copy of the
+/// layout (unless untangling is off): before, parts of it are folded (17 inverted quads on
+/// elephant), and a rotation is judged by the shape of its quads.
 subdivide::SingularityRotation rotate_layout_singularities(
     const Options& o, int n, const subdivide::ProjectionTarget& target, quadmesh::QuadMesh& m,
     PhaseTimer& timer) {
   if (!o.rotations || n > 1) return {};
+  quadmesh::QuadMesh work = m;
   if (o.untangle) {
     timer.start("layout untangling");
-    subdivide::untangle(target, m);
+    subdivide::untangle(target, work);
   }
   timer.start("singularity rotations");
   subdivide::SingularityRotationOptions options;
   options.min_quality = o.rotation_quality;
-  const subdivide::SingularityRotation r = subdivide::rotate_singularities(target, m, options);
+  const subdivide::SingularityRotation r = subdivide::rotate_singularities(target, work, options);
+  // At one quad per cell the layout keeps the untangled, smoothed positions. Refined, it takes the
+  // new edges only: refine_and_untangle then still chooses between untangling before every level
+  // and only at the end, and the end wins on bunny (CC1 min scaled Jacobian 0.36 against 0.24
+  // from the untangled layout).
+  if (o.levels == 0)
+    m = std::move(work);
+  else
+    m.Q = work.Q;
   log_info("subdivide: " + std::to_string(r.n_rotations) +
            " edge rotations: " + std::to_string(r.n_before) + " -> " + std::to_string(r.n_after) +
            " irregular vertices in the layout");
