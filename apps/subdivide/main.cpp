@@ -131,7 +131,7 @@ subdivide::SingularityRotation rotate_layout_singularities(
     m.Q = work.Q;
   log_info("subdivide: " + std::to_string(r.n_rotations) +
            " edge rotations: " + std::to_string(r.n_before) + " -> " + std::to_string(r.n_after) +
-           " irregular vertices in the layout");
+           " irregular vertices in the layout, " + std::to_string(r.n_sweeps) + " sweeps");
   return r;
 }
 

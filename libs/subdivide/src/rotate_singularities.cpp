@@ -309,7 +309,7 @@ class SequenceSearch {
                  const SingularityRotationOptions& o)
       : surface_(target, static_cast<int>(t.mesh().V.rows())), t_(t), o_(o) {}
 
-  int improve_around(int v) {
+  int improve_around(int v, std::vector<int>& changed) {
     region_ = two_ring(t_, v);
     candidates_.clear();
     current_.clear();
@@ -321,7 +321,13 @@ class SequenceSearch {
     for (std::size_t i = 0; i < tries; ++i) {
       const std::vector<EdgeRotation>& sequence = candidates_[i].sequence;
       for (const EdgeRotation& r : sequence) t_.apply(r);
-      if (keeps_shape(sequence)) return static_cast<int>(sequence.size());
+      if (keeps_shape(sequence)) {
+        for (const EdgeRotation& r : sequence) {
+          changed.insert(changed.end(), r.new_a.begin(), r.new_a.end());
+          changed.insert(changed.end(), r.new_b.begin(), r.new_b.end());
+        }
+        return static_cast<int>(sequence.size());
+      }
       for (auto r = sequence.rbegin(); r != sequence.rend(); ++r) t_.undo(*r);
     }
     return 0;
@@ -386,6 +392,23 @@ class SequenceSearch {
   std::vector<EdgeRotation> current_;
 };
 
+/// Per vertex: whether it lies within `rings` edges of a vertex of `seeds`.
+std::vector<char> within_rings(const RotatableQuads& t, int n, const std::vector<int>& seeds,
+                               int rings) {
+  std::vector<char> near(static_cast<std::size_t>(n), 0);
+  std::vector<int> front;
+  for (int v : seeds)
+    if (!near[v]) near[v] = 1, front.push_back(v);
+  for (int ring = 0; ring < rings; ++ring) {
+    std::vector<int> next;
+    for (int v : front)
+      for (int w : t.neighbours(v))
+        if (!near[w]) near[w] = 1, next.push_back(w);
+    front = std::move(next);
+  }
+  return near;
+}
+
 int irregular_vertices(const RotatableQuads& t, int n) {
   int count = 0;
   for (int v = 0; v < n; ++v) count += t.irregularity_at(v) > 0;
@@ -408,17 +431,23 @@ SingularityRotation rotate_singularities(const ProjectionTarget& target, quadmes
   SingularityRotation result;
   result.n_before = irregular_vertices(t, n);
   SequenceSearch search(target, t, o);
+  // A vertex's search sees its two edge rings and the geometry checks the quads one ring
+  // further: a vertex farther than four rings from every change of a sweep would find what it
+  // found in that sweep, so the next sweep retries only the vertices nearer than that.
+  std::vector<char> retry(static_cast<std::size_t>(n), 1);
   for (int sweep = 0; sweep < o.max_sweeps; ++sweep) {
     ++result.n_sweeps;
     int kept = 0;
+    std::vector<int> changed;
     for (int v = 0; v < n; ++v) {
-      if (t.irregularity_at(v) == 0) continue;
-      const int rotations = search.improve_around(v);
+      if (!retry[v] || t.irregularity_at(v) == 0) continue;
+      const int rotations = search.improve_around(v, changed);
       kept += rotations > 0;
       result.n_rotations += rotations;
     }
     result.n_sequences += kept;
     if (kept == 0) break;
+    retry = within_rings(t, n, changed, 4);
   }
   result.n_after = irregular_vertices(t, n);
   quadmesh::validate(mesh);
