@@ -135,6 +135,29 @@ subdivide::SingularityRotation rotate_layout_singularities(
   return r;
 }
 
+/// The rotations must not cost the final mesh its usability: if `refined` (from the rotated
+/// layout) has an inverted quad or a worst scaled Jacobian below `floor`, the layout without them
+/// is refined too, and replaces it if it has fewer inverted quads, or as many and a worst quad
+/// better by more than 0.01 (bunny at two Catmull-Clark levels: 0.000 with them, 0.154 without).
+/// Returns whether it did.
+bool keep_better_without_rotations(const subdivide::ProjectionTarget& target,
+                                   const quadmesh::QuadMesh& unrotated,
+                                   const subdivide::RefineOptions& refine, double floor,
+                                   subdivide::RefinedMesh& refined) {
+  const subdivide::MeshQuality with = subdivide::mesh_quality(refined.mesh);
+  if (with.n_inverted == 0 && with.worst >= floor) return false;
+  subdivide::RefinedMesh plain = subdivide::refine_and_untangle(target, unrotated, refine);
+  const subdivide::MeshQuality without = subdivide::mesh_quality(plain.mesh);
+  const bool better = without.n_inverted < with.n_inverted ||
+                      (without.n_inverted == with.n_inverted && without.worst > with.worst + 0.01);
+  if (!better) return false;
+  log_info("subdivide: the edge rotations are dropped: worst scaled Jacobian " +
+           std::to_string(with.worst) + " with them, " + std::to_string(without.worst) +
+           " without");
+  refined = std::move(plain);
+  return true;
+}
+
 /// The cells alone in a sector wider than `degrees` at a corner (reflex_corners.hpp), logged.
 std::vector<int> reflex_cells(const param::LayoutContext& ctx, double degrees) {
   std::vector<int> cells;
@@ -187,16 +210,23 @@ void run(const Options& o, const std::string& command) {
   subdivide::CurveAlignment alignment;
   subdivide::SurfacePlaces places;
   subdivide::SingularityRotation rotated;
+  bool rotations_reverted = false;
   {
     const spatial::TriangleQuery surface(ctx.V, ctx.F);
     const subdivide::ProjectionTarget target = projection_target(ctx, surface);
     if (points.n_interpolated > 0) projection_move = subdivide::project_onto_input(target, m);
+    const quadmesh::QuadMesh unrotated = m;
     rotated = rotate_layout_singularities(o, n, target, m, timer);
     timer.start("catmull-clark, projection and untangling");
-    subdivide::RefinedMesh refined =
-        subdivide::refine_and_untangle(target, m,
-                                       {o.levels, o.untangle ? 20 : 0, o.curve_align,
-                                        o.chord_balance, o.chord_quality, o.align_quality});
+    const subdivide::RefineOptions refine{o.levels,        o.untangle ? 20 : 0, o.curve_align,
+                                          o.chord_balance, o.chord_quality,     o.align_quality};
+    subdivide::RefinedMesh refined = subdivide::refine_and_untangle(target, m, refine);
+    if (rotated.n_rotations > 0) {
+      timer.start("catmull-clark, projection and untangling without the rotations");
+      rotations_reverted =
+          keep_better_without_rotations(target, unrotated, refine, o.rotation_quality, refined);
+      if (rotations_reverted) rotated.n_after = rotated.n_before;
+    }
     m = std::move(refined.mesh);
     final_quality = subdivide::mesh_quality(m);
     settled = refined.settled;
@@ -249,6 +279,7 @@ void run(const Options& o, const std::string& command) {
   mt["n_singularity_rotations"] = rotated.n_rotations;
   mt["n_singularities_before_rotations"] = rotated.n_before;
   mt["n_singularities_after_rotations"] = rotated.n_after;
+  mt["singularity_rotations_dropped"] = rotations_reverted;
   mt["untangle_moves"] = untangled.n_moves;
   mt["min_scaled_jacobian_before_untangle"] = untangled.min_before;
   mt["min_scaled_jacobian"] = final_quality.worst;  // of the final mesh

@@ -282,6 +282,30 @@ def case_rockerarm_runs_through_with_defaults():
     cc1_min = metrics_report(cc)["min_scaled_jacobian"]
     expect(cc1_min >= 0.3, f"rockerarm CC1 min scaled Jacobian {cc1_min}")
     check_curve_doublets_opened(out, r, "rockerarm")
+    check_rotations_never_cost_usability(out, "rockerarm")
+
+
+def check_rotations_never_cost_usability(out, model):
+    """At two Catmull-Clark levels (rockerarm: a quad at 0.04 with the edge rotations, 0.255
+    without) subdivide drops the rotations when the result has a quad below the rotation quality
+    (0.3) that the mesh without them beats by more than 0.01; then the mesh is the one without
+    them, byte for byte. Either way the result is no worse than that."""
+    r2, q2 = subdivide_variant(out, "cc2", "--levels", "2")
+    plain, _ = subdivide_variant(out, "cc2-plain", "--levels", "2", "--no-singularity-rotations")
+    print(f"{model} CC2: worst {r2['min_scaled_jacobian']:.3f} (without rotations "
+          f"{plain['min_scaled_jacobian']:.3f}), rotations dropped: "
+          f"{q2['singularity_rotations_dropped']}")
+    expect(r2["n_inverted_quads"] <= plain["n_inverted_quads"], f"{model} CC2: inverted quads")
+    expect(r2["min_scaled_jacobian"] >= min(0.3, plain["min_scaled_jacobian"] - 0.01),
+           f"{model} CC2: worst quad {r2['min_scaled_jacobian']} against "
+           f"{plain['min_scaled_jacobian']} without the rotations")
+    if q2["singularity_rotations_dropped"]:
+        for array in ("V.npy", "Q.npy"):
+            expect((out / "cc2" / "quad" / array).read_bytes() ==
+                   (out / "cc2-plain" / "quad" / array).read_bytes(),
+                   f"{model} CC2: {array} differs from the mesh without the rotations")
+        expect_equal(q2["n_singularities_after_rotations"], q2["n_singularities_before_rotations"],
+                     f"{model} CC2: singularities after dropped rotations")
 
 
 def check_curve_doublets_opened(out, r, model):
