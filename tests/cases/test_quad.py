@@ -127,6 +127,10 @@ def case_star_quality_targets():
     expect(q["n_singularities_after_rotations"] <= q["n_singularities_before_rotations"] - 6,
            f"star: rotations {q['n_singularities_before_rotations']} -> "
            f"{q['n_singularities_after_rotations']} singularities")
+    run("subdivide", "--in", out / "param", "--out", out / "quad2")
+    for name in ("quad.obj", "vertex_face.npy", "vertex_bary.npy"):
+        expect((out / "quad" / name).read_bytes() == (out / "quad2" / name).read_bytes(),
+               f"star: subdivide's {name} differs on a rerun (with the rotations)")
 
 
 def case_fandisk_featuredist_targets():
