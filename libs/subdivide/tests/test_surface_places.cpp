@@ -1,29 +1,21 @@
 #include <catch2/catch.hpp>
 
+#include "grid_mesh.hpp"
 #include "specquad/subdivide/surface_places.hpp"
 
 using namespace specquad;
 
-namespace {
-
-/// A unit square at z = 0 as two triangles, 0-1-2 and 0-2-3, sharing the diagonal (0, 2).
-spatial::TriangleQuery square() {
-  Eigen::MatrixXd V(4, 3);
-  V << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0;
-  Eigen::MatrixXi F(2, 3);
-  F << 0, 1, 2, 0, 2, 3;
-  return spatial::TriangleQuery(V, F);
-}
-
-}  // namespace
+// The surface: grid_mesh.hpp's square [0, 3]^2 at z = 0, triangles 0-1-2 and 0-2-3 sharing the
+// diagonal from (0, 0) to (3, 3).
 
 TEST_CASE("surface places: faces and barycentric coordinates reproduce the vertices",
           "[subdivide]") {
-  const spatial::TriangleQuery s = square();
+  const subdivide::test::SquareTarget square;
+  const spatial::TriangleQuery& s = square.surface;
   Eigen::MatrixXd V(3, 3);
-  V << 0.8, 0.1, 0.0,  // in face 0
-      0.1, 0.8, 0.0,   // in face 1
-      0.3, 0.6, 0.25;  // above face 1
+  V << 2.4, 0.3, 0.0,  // in face 0
+      0.3, 2.4, 0.0,   // in face 1
+      0.9, 1.8, 0.25;  // above face 1
   const subdivide::SurfacePlaces p = subdivide::surface_places(s, V);
   CHECK(p.face(0) == 0);
   CHECK(p.face(1) == 1);
@@ -40,12 +32,12 @@ TEST_CASE("surface places: faces and barycentric coordinates reproduce the verti
 
 TEST_CASE("surface places: on a shared edge the lower face is kept, whatever the hint",
           "[subdivide]") {
-  const spatial::TriangleQuery s = square();
+  const subdivide::test::SquareTarget square;
   Eigen::MatrixXd V(1, 3);
-  V << 0.5, 0.5, 0.0;  // on the diagonal, in both faces
+  V << 1.5, 1.5, 0.0;  // on the diagonal, in both faces
   for (int hint : {0, 1}) {
     const subdivide::SurfacePlaces p =
-        subdivide::surface_places(s, V, Eigen::VectorXi::Constant(1, hint));
+        subdivide::surface_places(square.surface, V, Eigen::VectorXi::Constant(1, hint));
     CHECK(p.face(0) == 0);
     CHECK(p.max_distance == 0.0);
   }
