@@ -300,15 +300,16 @@ void smooth(SurfaceLookup& surface, const RotatableQuads& t, quadmesh::QuadMesh&
   }
 }
 
-/// The best sequence of rotations around vertex v (irregularity lowered the most), tried on the
-/// mesh and kept if its quads keep their shape (rotate_singularities). Returns its length, 0 if
-/// none was kept.
+/// The search around one irregular vertex at a time (rotate_singularities): its sequences of
+/// rotations that lower the irregularity, tried on the mesh best first.
 class SequenceSearch {
  public:
   SequenceSearch(const ProjectionTarget& target, RotatableQuads& t,
                  const SingularityRotationOptions& o)
       : surface_(target, static_cast<int>(t.mesh().V.rows())), t_(t), o_(o) {}
 
+  /// Keeps the first of the best sequences around v whose quads keep their shape, adding the
+  /// corners of its new quads to `changed`. Returns its length, 0 if none was kept.
   int improve_around(int v, std::vector<int>& changed) {
     region_ = two_ring(t_, v);
     candidates_.clear();
