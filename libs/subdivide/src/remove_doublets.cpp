@@ -5,12 +5,16 @@
 #include <optional>
 #include <set>
 
+#include "quad_rows.hpp"
 #include "specquad/subdivide/untangle.hpp"
 
 namespace specquad::subdivide {
 namespace {
 
-using Quad = std::array<int, 4>;
+using detail::Quad;
+using detail::quad_row;
+using detail::set_quad_row;
+using detail::starting_at;
 
 /// The quads of a mesh while doublets are dissolved, with the live quads around each vertex.
 struct EditableQuads {
@@ -46,13 +50,6 @@ std::vector<char> pinned_vertices(const quadmesh::QuadMesh& m) {
     if (m.vertex_curve(v) >= 0) pinned[v] = 1;
   for (Eigen::Index i = 0; i < m.curve_edges.size(); ++i) pinned[m.curve_edges.data()[i]] = 1;
   return pinned;
-}
-
-/// Quad q with its corners rotated so that v comes first (v must be a corner of q).
-Quad starting_at(const Quad& q, int v) {
-  Quad r = q;
-  std::rotate(r.begin(), std::find(r.begin(), r.end(), v), r.end());
-  return r;
 }
 
 /// A doublet: the two quads around its vertex and the quad they merge into.
@@ -204,14 +201,6 @@ void compact(const EditableQuads& e, const std::vector<char>& removed, quadmesh:
   m.curve_edge_curve.conservativeResize(kept);
   m.corners =
       Eigen::Map<const Eigen::VectorXi>(corners.data(), static_cast<Eigen::Index>(corners.size()));
-}
-
-Quad quad_row(const quadmesh::QuadMesh& m, int q) {
-  return {m.Q(q, 0), m.Q(q, 1), m.Q(q, 2), m.Q(q, 3)};
-}
-
-void set_quad_row(quadmesh::QuadMesh& m, int q, const Quad& quad) {
-  for (int k = 0; k < 4; ++k) m.Q(q, k) = quad[k];
 }
 
 /// An edge rotation that opens one side of a curve doublet: quads `side` and `neighbour` become

@@ -8,23 +8,15 @@
 #include <utility>
 #include <vector>
 
+#include "quad_rows.hpp"
 #include "specquad/subdivide/untangle.hpp"
 
 namespace specquad::subdivide {
 namespace {
 
-using Quad = std::array<int, 4>;
-
-Quad quad_row(const quadmesh::QuadMesh& m, int q) {
-  return {m.Q(q, 0), m.Q(q, 1), m.Q(q, 2), m.Q(q, 3)};
-}
-
-/// Quad q with its corners rotated so that v comes first (v must be a corner of q).
-Quad starting_at(const Quad& q, int v) {
-  Quad r = q;
-  std::rotate(r.begin(), std::find(r.begin(), r.end(), v), r.end());
-  return r;
-}
+using detail::Quad;
+using detail::quad_row;
+using detail::starting_at;
 
 /// One edge rotation: quads a and b change from old to new; `lost` lose an edge, `gained` gain one.
 struct EdgeRotation {
