@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
@@ -104,31 +105,26 @@ subdivide::DoubletRemoval remove_layout_doublets(const Options& o, int n, quadme
   return r;
 }
 
-/// Rotates the layout's edges to cancel irregular vertices when asked and the mesh is the layout
-/// itself (n == 1), like the doublet removal. The rotations are chosen on an untangled copy of the
-/// layout (unless untangling is off): before, parts of it are folded (17 inverted quads on
-/// elephant), and a rotation is judged by the shape of its quads.
+/// Rotates the layout's edges to cancel irregular vertices (the layout itself: --resample 1, like
+/// the doublet removal). `m` is `unrotated`'s copy and is changed in place. The rotations are
+/// chosen on it untangled (unless untangling is off): before, parts of the layout are folded (17
+/// inverted quads on elephant), and a rotation is judged by the shape of its quads.
 subdivide::SingularityRotation rotate_layout_singularities(
-    const Options& o, int n, const subdivide::ProjectionTarget& target, quadmesh::QuadMesh& m,
-    PhaseTimer& timer) {
-  if (!o.rotations || n > 1) return {};
-  quadmesh::QuadMesh work = m;
+    const Options& o, const subdivide::ProjectionTarget& target,
+    const quadmesh::QuadMesh& unrotated, quadmesh::QuadMesh& m, PhaseTimer& timer) {
   if (o.untangle) {
     timer.start("layout untangling");
-    subdivide::untangle(target, work);
+    subdivide::untangle(target, m);
   }
   timer.start("singularity rotations");
   subdivide::SingularityRotationOptions options;
   options.min_quality = o.rotation_quality;
-  const subdivide::SingularityRotation r = subdivide::rotate_singularities(target, work, options);
+  const subdivide::SingularityRotation r = subdivide::rotate_singularities(target, m, options);
   // At one quad per cell the layout keeps the untangled, smoothed positions. Refined, it takes the
   // new edges only: refine_and_untangle then still chooses between untangling before every level
   // and only at the end, and the end wins on bunny (CC1 min scaled Jacobian 0.36 against 0.24
   // from the untangled layout).
-  if (o.levels == 0)
-    m = std::move(work);
-  else
-    m.Q = work.Q;
+  if (o.levels > 0) m.V = unrotated.V;
   log_info("subdivide: " + std::to_string(r.n_rotations) +
            " edge rotations: " + std::to_string(r.n_before) + " -> " + std::to_string(r.n_after) +
            " irregular vertices in the layout, " + std::to_string(r.n_sweeps) + " sweeps");
@@ -215,8 +211,11 @@ void run(const Options& o, const std::string& command) {
     const spatial::TriangleQuery surface(ctx.V, ctx.F);
     const subdivide::ProjectionTarget target = projection_target(ctx, surface);
     if (points.n_interpolated > 0) projection_move = subdivide::project_onto_input(target, m);
-    const quadmesh::QuadMesh unrotated = m;
-    rotated = rotate_layout_singularities(o, n, target, m, timer);
+    std::optional<quadmesh::QuadMesh> unrotated;  // kept for the fallback below
+    if (o.rotations && n == 1) {
+      unrotated = m;
+      rotated = rotate_layout_singularities(o, target, *unrotated, m, timer);
+    }
     timer.start("catmull-clark, projection and untangling");
     const subdivide::RefineOptions refine{o.levels,        o.untangle ? 20 : 0, o.curve_align,
                                           o.chord_balance, o.chord_quality,     o.align_quality};
@@ -224,7 +223,7 @@ void run(const Options& o, const std::string& command) {
     if (rotated.n_rotations > 0) {
       timer.start("catmull-clark, projection and untangling without the rotations");
       rotations_reverted =
-          keep_better_without_rotations(target, unrotated, refine, o.rotation_quality, refined);
+          keep_better_without_rotations(target, *unrotated, refine, o.rotation_quality, refined);
       if (rotations_reverted) rotated.n_after = rotated.n_before;
     }
     m = std::move(refined.mesh);
