@@ -59,6 +59,8 @@ DOUBLETS ?= 1
 # vertices, if the quads around keep a scaled Jacobian of ROTATION_QUALITY and stay on the surface
 ROTATIONS ?= 1
 ROTATION_QUALITY ?= 0.3
+# ... then irregular vertices travel to a partner by up to ROTATION_TRAVEL rotations (0: off).
+ROTATION_TRAVEL ?= 6
 # subdivide: a layout cell alone in more than PILLOW_ANGLE degrees at a corner gets its corner pillowed (360: never)
 PILLOW_ANGLE ?= 180
 # subdivide: CHORDS=0 leaves curve vertices where the layout put them; else they slide along their
@@ -92,7 +94,7 @@ RENDER_ARGS := --up $(RENDER_UP) --view $(RENDER_VIEW)
 QUAD_ARGS := --resample $(RESAMPLE) $(if $(filter-out 0,$(SUBDIV)),--levels $(SUBDIV)) \
   $(if $(filter 0 no false,$(UNTANGLE)),--no-untangle) \
   $(if $(filter 0 no false,$(DOUBLETS)),--no-doublet-removal) --pillow-angle $(PILLOW_ANGLE) \
-  $(if $(filter 0 no false,$(ROTATIONS)),--no-singularity-rotations) --rotation-quality $(ROTATION_QUALITY) \
+  $(if $(filter 0 no false,$(ROTATIONS)),--no-singularity-rotations) --rotation-quality $(ROTATION_QUALITY) --rotation-travel $(ROTATION_TRAVEL) \
   $(if $(filter 0 no false,$(CHORDS)),--no-chord-balance) --chord-quality $(CHORD_QUALITY) \
   $(if $(filter 0 no false,$(ALIGN)),--no-curve-align) --align-quality $(ALIGN_QUALITY)
 
@@ -103,5 +105,5 @@ help:
 	@echo "  LAMBDA=$(LAMBDA)  QUADS=$(QUADS)  DENSITY=$(DENSITY)  FEATURES=$(FEATURES)"
 	@echo "  FEATURE_ANGLE=$(FEATURE_ANGLE)  CORNER_ANGLE=$(CORNER_ANGLE)  MIN_FRAGMENT=$(MIN_FRAGMENT)  MIN_FEATURE_QUADS=$(MIN_FEATURE_QUADS)  CORNER_WINDOW=$(CORNER_WINDOW)  MIN_FEATURE_SEPARATION=$(MIN_FEATURE_SEPARATION)  MIN_REGION_QUADS=$(MIN_REGION_QUADS)"
 	@echo "  STENCIL_CONDITION=$(STENCIL_CONDITION)  DEPENDENCE_TOL=$(DEPENDENCE_TOL)  CURVE_FIT_RADIUS=$(CURVE_FIT_RADIUS)  SOLVER=$(SOLVER)  QE_MODE=$(QE_MODE)  PERSISTENCE=$(PERSISTENCE)  AMPLITUDE_FLOOR=$(AMPLITUDE_FLOOR)"
-	@echo "  REFINE=$(REFINE)  REFINE_MU=$(REFINE_MU)  REPAIR=$(REPAIR)  VIB_ITERS=$(VIB_ITERS)  VIB_OMEGA=$(VIB_OMEGA)  VIB_XI=$(VIB_XI)  VIB_STEP_TOL=$(VIB_STEP_TOL)  RELAX=$(RELAX)  SUBDIV=$(SUBDIV)  RESAMPLE=$(RESAMPLE)  UNTANGLE=$(UNTANGLE)  DOUBLETS=$(DOUBLETS)  ROTATIONS=$(ROTATIONS)  ROTATION_QUALITY=$(ROTATION_QUALITY)  PILLOW_ANGLE=$(PILLOW_ANGLE)  CHORDS=$(CHORDS)  CHORD_QUALITY=$(CHORD_QUALITY)  ALIGN=$(ALIGN)  ALIGN_QUALITY=$(ALIGN_QUALITY)  RENDER_UP=$(RENDER_UP)  RENDER_VIEW=$(RENDER_VIEW)"
+	@echo "  REFINE=$(REFINE)  REFINE_MU=$(REFINE_MU)  REPAIR=$(REPAIR)  VIB_ITERS=$(VIB_ITERS)  VIB_OMEGA=$(VIB_OMEGA)  VIB_XI=$(VIB_XI)  VIB_STEP_TOL=$(VIB_STEP_TOL)  RELAX=$(RELAX)  SUBDIV=$(SUBDIV)  RESAMPLE=$(RESAMPLE)  UNTANGLE=$(UNTANGLE)  DOUBLETS=$(DOUBLETS)  ROTATIONS=$(ROTATIONS)  ROTATION_QUALITY=$(ROTATION_QUALITY)  ROTATION_TRAVEL=$(ROTATION_TRAVEL)  PILLOW_ANGLE=$(PILLOW_ANGLE)  CHORDS=$(CHORDS)  CHORD_QUALITY=$(CHORD_QUALITY)  ALIGN=$(ALIGN)  ALIGN_QUALITY=$(ALIGN_QUALITY)  RENDER_UP=$(RENDER_UP)  RENDER_VIEW=$(RENDER_VIEW)"
 	@echo "Targets: all (default), $(STATE)/<stage> for stage in $(STAGES), test, build, deps, clean"

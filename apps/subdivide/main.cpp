@@ -34,6 +34,7 @@ struct Options {
   bool doublet_removal = true;    ///< dissolve interior valence-2 vertices of the layout
   bool rotations = true;          ///< rotate layout edges to cancel irregular vertices
   double rotation_quality = 0.3;  ///< ... keeping the quads near them at least this good
+  int rotation_travel = 6;        ///< rotations per sequence of the longer search (0: none)
   bool curve_align = true;      ///< slide curve vertices onto the curves' bends (feature alignment)
   bool chord_balance = true;    ///< slide curve vertices along their curves to shorten chord gaps
   double chord_quality = 0.5;   ///< ... keeping every quad at min(its scaled Jacobian, this)
@@ -119,6 +120,7 @@ subdivide::SingularityRotation rotate_layout_singularities(
   timer.start("singularity rotations");
   subdivide::SingularityRotationOptions options;
   options.min_quality = o.rotation_quality;
+  options.travel_depth = o.rotation_travel;
   const subdivide::SingularityRotation r = subdivide::rotate_singularities(target, m, options);
   // At one quad per cell the layout keeps the untangled, smoothed positions. Refined, it takes the
   // new edges only: refine_and_untangle then still chooses between untangling before every level
@@ -127,7 +129,8 @@ subdivide::SingularityRotation rotate_layout_singularities(
   if (o.levels > 0) m.V = unrotated.V;
   log_info("subdivide: " + std::to_string(r.n_rotations) +
            " edge rotations: " + std::to_string(r.n_before) + " -> " + std::to_string(r.n_after) +
-           " irregular vertices in the layout, " + std::to_string(r.n_sweeps) + " sweeps");
+           " irregular vertices in the layout (" + std::to_string(r.n_travels) +
+           " sequences of the longer search), " + std::to_string(r.n_sweeps) + " sweeps");
   return r;
 }
 
@@ -248,6 +251,7 @@ void run(const Options& o, const std::string& command) {
                                        {"doublet_removal", o.doublet_removal},
                                        {"singularity_rotations", o.rotations},
                                        {"rotation_quality", o.rotation_quality},
+                                       {"rotation_travel", o.rotation_travel},
                                        {"pillow_angle", o.pillow_angle},
                                        {"curve_align", o.curve_align},
                                        {"chord_balance", o.chord_balance},
@@ -276,6 +280,7 @@ void run(const Options& o, const std::string& command) {
   mt["n_curve_doublets_opened"] = doublets.n_curve_opened;
   mt["n_doublet_edge_rotations"] = doublets.n_rotations;
   mt["n_singularity_rotations"] = rotated.n_rotations;
+  mt["n_singularity_travels"] = rotated.n_travels;
   mt["n_singularities_before_rotations"] = rotated.n_before;
   mt["n_singularities_after_rotations"] = rotated.n_after;
   mt["singularity_rotations_dropped"] = rotations_reverted;
@@ -348,8 +353,17 @@ int main(int argc, char** argv) {
                "of at most two rotations of non-curve edges (an edge's two quads re-split along "
                "another diagonal of their hexagon; corners keep their edges) and keep the one that "
                "brings the valences nearest to regular, after smoothing the vertices around it, "
-               "if its quads keep a scaled Jacobian of --rotation-quality; only on the layout "
-               "itself (--resample 1) (default on)");
+               "if its quads keep a scaled Jacobian of --rotation-quality; then the longer search "
+               "of --rotation-travel; only on the layout itself (--resample 1) (default on)");
+  app.add_option(
+         "--rotation-travel", o.rotation_travel,
+         "After the short sequences, let irregular vertices travel to a partner: from each, "
+         "breadth first, sequences of up to this many rotations within five edge rings, "
+         "each but the last keeping the number of irregular vertices and the last lowering "
+         "it, kept on the same geometry tests and if no quad's aspect ratio grows past 3 "
+         "(0: none)")
+      ->capture_default_str()
+      ->check(cli::closed(0, 12, "rotations"));
   app.add_option("--rotation-quality", o.rotation_quality,
                  "The scaled Jacobian every quad a kept rotation reshapes must reach (or the worst "
                  "of them before, if lower)")

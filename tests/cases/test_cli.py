@@ -52,7 +52,7 @@ OPTIONS = {
         "--chord-balance": None, "--no-chord-balance": None, "--chord-quality": "scaled Jacobian",
         "--curve-align": None, "--no-curve-align": None, "--align-quality": "scaled Jacobian",
         "--singularity-rotations": None, "--no-singularity-rotations": None,
-        "--rotation-quality": "scaled Jacobian",
+        "--rotation-quality": "scaled Jacobian", "--rotation-travel": "rotations",
     },
     "mesh-report": {"--in": None, "--mesh": None, "--prep": None, "--out": None},
     "render": {
@@ -210,6 +210,7 @@ BAD_VALUES = [
     ("subdivide", "--levels", "-1", ["[0, 6] levels"]),
     ("subdivide", "--levels", "7", ["[0, 6] levels"]),
     ("subdivide", "--rotation-quality", "1.5", ["[0, 1] scaled Jacobian"]),
+    ("subdivide", "--rotation-travel", "13", ["[0, 12] rotations"]),
     ("render", "--what", "cake", ["{qe,density,msc,quad}"]),
     ("render", "--up", "w", ["{x,y,z}"]),
     ("render", "--supersample", "0", ["[1, 4] samples per pixel"]),

@@ -287,6 +287,28 @@ def case_rockerarm_runs_through_with_defaults():
     expect(cc1_min >= 0.3, f"rockerarm CC1 min scaled Jacobian {cc1_min}")
     check_curve_doublets_opened(out, r, "rockerarm")
     check_rotations_never_cost_usability(out, "rockerarm")
+    check_travelling_singularities(out, r, "rockerarm")
+
+
+def check_travelling_singularities(out, r, model):
+    """The longer search of the edge rotations (--rotation-travel, default 6) moves irregular
+    vertices to a partner across a few cells: rockerarm 116 -> 113 singularities (measured), with
+    no quad worse, no aspect ratio larger, none inverted, and the count mesh-report's."""
+    q = metrics(out / "quad")
+    short, _ = subdivide_variant(out, "no-travel", "--rotation-travel", "0")
+    print(f"{model}: {short['n_singularities']} singularities without the longer search, "
+          f"{r['n_singularities']} with ({q['n_singularity_travels']} sequences); max aspect "
+          f"{short['max_aspect_ratio']:.1f} -> {r['max_aspect_ratio']:.1f}")
+    expect(q["n_singularity_travels"] > 0, f"{model}: no sequence of the longer search kept")
+    expect(r["n_singularities"] <= short["n_singularities"] - 3,
+           f"{model}: {short['n_singularities']} -> {r['n_singularities']} singularities")
+    expect_equal(q["n_singularities_after_rotations"], r["n_singularities"],
+                 f"{model}: singularities after the rotations against mesh-report's")
+    expect_equal(r["n_inverted_quads"], 0, f"{model}: inverted quads with the longer search")
+    expect(r["min_scaled_jacobian"] >= short["min_scaled_jacobian"] - 0.01,
+           f"{model}: worst quad {short['min_scaled_jacobian']} -> {r['min_scaled_jacobian']}")
+    expect(r["max_aspect_ratio"] <= short["max_aspect_ratio"] * 1.01,
+           f"{model}: max aspect ratio {short['max_aspect_ratio']} -> {r['max_aspect_ratio']}")
 
 
 def check_rotations_never_cost_usability(out, model):

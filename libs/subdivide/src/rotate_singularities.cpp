@@ -112,6 +112,19 @@ class RotatableQuads {
   void apply(const EdgeRotation& r) { set(r.a, r.old_a, r.new_a), set(r.b, r.old_b, r.new_b); }
   void undo(const EdgeRotation& r) { set(r.a, r.new_a, r.old_a), set(r.b, r.new_b, r.old_b); }
 
+  /// The change of the number of irregular vertices if r were applied (negative: fewer).
+  int count_change(const EdgeRotation& r) const {
+    int change = 0;
+    for (int k = 0; k < 2; ++k) {
+      const int l = r.lost[k], g = r.gained[k];
+      change += (irregularity(valence(l) - 1, boundary_[l] != 0, corner(l)) > 0) -
+                (irregularity_at(l) > 0);
+      change += (irregularity(valence(g) + 1, boundary_[g] != 0, corner(g)) > 0) -
+                (irregularity_at(g) > 0);
+    }
+    return change;
+  }
+
   /// The change of the total irregularity if r were applied (negative: better).
   int irregularity_change(const EdgeRotation& r) const {
     int change = 0;
@@ -136,12 +149,16 @@ class RotatableQuads {
   std::set<std::pair<int, int>> curve_edges_;
 };
 
-/// The vertices within two edges of v, sorted.
-std::vector<int> two_ring(const RotatableQuads& t, int v) {
+/// The vertices within `rings` edges of v, sorted.
+std::vector<int> rings_around(const RotatableQuads& t, int v, int rings) {
   std::set<int> region{v};
-  for (int w : t.neighbours(v)) {
-    region.insert(w);
-    for (int u : t.neighbours(w)) region.insert(u);
+  std::vector<int> front{v};
+  for (int ring = 0; ring < rings; ++ring) {
+    std::vector<int> next;
+    for (int u : front)
+      for (int w : t.neighbours(u))
+        if (region.insert(w).second) next.push_back(w);
+    front = std::move(next);
   }
   return {region.begin(), region.end()};
 }
@@ -233,6 +250,21 @@ double distance_to_quads(const std::vector<Eigen::Vector3d>& points, const quadm
   return worst;
 }
 
+/// The largest aspect ratio (longest edge / shortest edge) of quads `quads` of m.
+double worst_aspect_ratio(const quadmesh::QuadMesh& m, const std::vector<int>& quads) {
+  double worst = 1.0;
+  for (int q : quads) {
+    double shortest = std::numeric_limits<double>::infinity(), longest = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      const double l = (m.V.row(m.Q(q, k)) - m.V.row(m.Q(q, (k + 1) % 4))).norm();
+      shortest = std::min(shortest, l), longest = std::max(longest, l);
+    }
+    worst = std::max(worst,
+                     shortest > 0 ? longest / shortest : std::numeric_limits<double>::infinity());
+  }
+  return worst;
+}
+
 /// The mean length of the edges of quads `quads` of m (shared edges counted twice).
 double mean_edge_length(const quadmesh::QuadMesh& m, const std::vector<int>& quads) {
   double sum = 0.0;
@@ -303,18 +335,62 @@ class SequenceSearch {
   /// Keeps the first of the best sequences around v whose quads keep their shape, adding the
   /// corners of its new quads to `changed`. Returns its length, 0 if none was kept.
   int improve_around(int v, std::vector<int>& changed) {
-    region_ = two_ring(t_, v);
+    region_ = rings_around(t_, v, 2);
     candidates_.clear();
     current_.clear();
     search(0, 0);
     // The best first; among equals, the first found.
     std::stable_sort(candidates_.begin(), candidates_.end(),
                      [](const Candidate& a, const Candidate& b) { return a.gain > b.gain; });
-    const std::size_t tries = std::min<std::size_t>(candidates_.size(), o_.max_tries);
+    return keep_first_that_keeps_shape(changed, false);
+  }
+
+  /// The longer search from irregular vertex v (see rotate_singularities): breadth first over
+  /// rotations near the irregular vertices within o.travel_rings of v that leave their number
+  /// unchanged, until one lowers it. Keeps the first of the shortest sequences (the best among
+  /// equal lengths) whose quads keep their shape, as improve_around. Returns its length or 0.
+  int travel_from(int v, std::vector<int>& changed) {
+    region_ = rings_around(t_, v, o_.travel_rings);
+    candidates_.clear();
+    std::set<std::vector<std::pair<int, int>>> seen{irregular_state()};
+    std::vector<Candidate> layer{{0, {}}};
+    for (int level = 0; level < o_.travel_depth && !layer.empty(); ++level) {
+      std::vector<Candidate> next;
+      for (const Candidate& path : layer) {
+        for (const EdgeRotation& r : path.sequence) t_.apply(r);
+        extend(path, seen, next);
+        for (auto r = path.sequence.rbegin(); r != path.sequence.rend(); ++r) t_.undo(*r);
+        if (next.size() >= static_cast<std::size_t>(o_.travel_states)) break;
+      }
+      if (candidates_.size() >= static_cast<std::size_t>(o_.travel_tries)) break;
+      layer = std::move(next);
+    }
+    std::stable_sort(
+        candidates_.begin(), candidates_.end(), [](const Candidate& a, const Candidate& b) {
+          return a.sequence.size() != b.sequence.size() ? a.sequence.size() < b.sequence.size()
+                                                        : a.gain > b.gain;
+        });
+    return keep_first_that_keeps_shape(changed, true);
+  }
+
+ private:
+  struct Candidate {
+    int gain = 0;
+    std::vector<EdgeRotation> sequence;
+  };
+
+  /// Tries the candidates in order on the geometry (at most o.max_tries, o.travel_tries for the
+  /// longer search's) and keeps the first whose quads keep their shape, adding the corners of its
+  /// new quads to `changed`. Returns its length.
+  int keep_first_that_keeps_shape(std::vector<int>& changed, bool travel) {
+    // The longer sequences also keep their quads' aspect ratios (without this they made quads of
+    // aspect 11 on fandisk and 29 on block).
+    const std::size_t tries =
+        std::min<std::size_t>(candidates_.size(), travel ? o_.travel_tries : o_.max_tries);
     for (std::size_t i = 0; i < tries; ++i) {
       const std::vector<EdgeRotation>& sequence = candidates_[i].sequence;
       for (const EdgeRotation& r : sequence) t_.apply(r);
-      if (keeps_shape(sequence)) {
+      if (keeps_shape(sequence, travel)) {
         for (const EdgeRotation& r : sequence) {
           changed.insert(changed.end(), r.new_a.begin(), r.new_a.end());
           changed.insert(changed.end(), r.new_b.begin(), r.new_b.end());
@@ -326,11 +402,58 @@ class SequenceSearch {
     return 0;
   }
 
- private:
-  struct Candidate {
-    int gain = 0;
-    std::vector<EdgeRotation> sequence;
-  };
+  /// The irregular vertices of region_ with their valences: what the travel search tells its
+  /// states apart by.
+  std::vector<std::pair<int, int>> irregular_state() const {
+    std::vector<std::pair<int, int>> state;
+    for (int u : region_)
+      if (t_.irregularity_at(u) > 0) state.emplace_back(u, t_.valence(u));
+    return state;
+  }
+
+  /// The edges of the quads at the irregular vertices of region_, as (smaller, larger), sorted.
+  std::vector<std::pair<int, int>> edges_near_irregular() const {
+    std::set<std::pair<int, int>> edges;
+    for (int u : region_) {
+      if (t_.irregularity_at(u) == 0) continue;
+      for (int q : t_.quads_at(u)) {
+        const Quad s = quad_row(t_.mesh(), q);
+        for (int k = 0; k < 4; ++k) edges.insert(std::minmax(s[k], s[(k + 1) % 4]));
+      }
+    }
+    return {edges.begin(), edges.end()};
+  }
+
+  bool inside_region(const EdgeRotation& r) const {
+    for (const Quad& quad : {r.new_a, r.new_b})
+      for (int u : quad)
+        if (!std::binary_search(region_.begin(), region_.end(), u)) return false;
+    return true;
+  }
+
+  /// With `path` applied: its one-rotation extensions inside region_. Those that lower the number
+  /// of irregular vertices become candidates; those that keep it and reach an unseen state go to
+  /// `next`.
+  void extend(const Candidate& path, std::set<std::vector<std::pair<int, int>>>& seen,
+              std::vector<Candidate>& next) {
+    for (const auto& [p, q] : edges_near_irregular())
+      for (int choice : {0, 1}) {
+        const std::optional<EdgeRotation> r = t_.rotation(p, q, choice);
+        if (!r || !inside_region(*r)) continue;
+        const int count = t_.count_change(*r);
+        if (count > 0) continue;
+        Candidate longer{path.gain - t_.irregularity_change(*r), path.sequence};
+        longer.sequence.push_back(*r);
+        if (count < 0) {
+          candidates_.push_back(std::move(longer));
+          continue;
+        }
+        t_.apply(*r);
+        const bool unseen = seen.insert(irregular_state()).second;
+        t_.undo(*r);
+        if (unseen) next.push_back(std::move(longer));
+      }
+  }
 
   void search(int gain, int level) {
     if (gain > 0) candidates_.push_back({gain, current_});
@@ -349,12 +472,14 @@ class SequenceSearch {
   }
 
   /// With `sequence` applied: smooths around it, and keeps the positions if its quads keep
-  /// their shape; else restores them.
-  bool keeps_shape(const std::vector<EdgeRotation>& sequence) {
+  /// their shape; else restores them. With `limit_aspect` their worst aspect ratio must stay at
+  /// most o.max_aspect_ratio or what it was.
+  bool keeps_shape(const std::vector<EdgeRotation>& sequence, bool limit_aspect) {
     quadmesh::QuadMesh& m = t_.mesh();
     const Reshaped reshaped = reshaped_by(t_, sequence);
     const std::vector<Eigen::Vector3d> saved = positions(m, reshaped.vertices);
     smooth(surface_, t_, m, reshaped.vertices);
+    const double aspect_after = limit_aspect ? worst_aspect_ratio(m, reshaped.quads) : 0.0;
     if (worst_quality(m, reshaped.quads) < o_.min_quality) {
       set_positions(m, reshaped.vertices, saved);
       return false;
@@ -364,13 +489,17 @@ class SequenceSearch {
     const std::vector<Eigen::Vector3d> smoothed = positions(m, reshaped.vertices);
     set_positions(m, reshaped.vertices, saved);
     for (auto r = sequence.rbegin(); r != sequence.rend(); ++r) t_.undo(*r);
-    const double gap_before = surface_gap(surface_, m, reshaped.quads);
-    const std::vector<Eigen::Vector3d> under = surface_under(surface_, m, reshaped.quads);
-    const double reach_before = distance_to_quads(under, m, reshaped.quads);
+    const bool aspect_kept =
+        !limit_aspect ||
+        aspect_after <= std::max(worst_aspect_ratio(m, reshaped.quads), o_.max_aspect_ratio);
+    const double gap_before = aspect_kept ? surface_gap(surface_, m, reshaped.quads) : 0.0;
+    const std::vector<Eigen::Vector3d> under =
+        aspect_kept ? surface_under(surface_, m, reshaped.quads) : std::vector<Eigen::Vector3d>{};
+    const double reach_before = aspect_kept ? distance_to_quads(under, m, reshaped.quads) : 0.0;
     for (const EdgeRotation& r : sequence) t_.apply(r);
     set_positions(m, reshaped.vertices, smoothed);
     const double slack = o_.surface_slack * mean_edge_length(m, reshaped.quads);
-    if (surface_gap(surface_, m, reshaped.quads) <= std::max(gap_before, slack) &&
+    if (aspect_kept && surface_gap(surface_, m, reshaped.quads) <= std::max(gap_before, slack) &&
         distance_to_quads(under, m, reshaped.quads) <= std::max(reach_before, slack))
       return true;
     set_positions(m, reshaped.vertices, saved);
@@ -441,6 +570,25 @@ SingularityRotation rotate_singularities(const ProjectionTarget& target, quadmes
     result.n_sequences += kept;
     if (kept == 0) break;
     retry = within_rings(t, n, changed, 4);
+  }
+  // Then the longer search, from every irregular vertex the short one could not improve.
+  // Its search from a vertex sees o.travel_rings edge rings and its geometry checks three more,
+  // so later sweeps again retry only the vertices that near a change.
+  retry.assign(static_cast<std::size_t>(n), 1);
+  for (int sweep = 0; o.travel_depth > 0 && sweep < o.max_sweeps; ++sweep) {
+    ++result.n_sweeps;
+    int kept = 0;
+    std::vector<int> changed;
+    for (int v = 0; v < n; ++v) {
+      if (!retry[v] || t.irregularity_at(v) == 0) continue;
+      const int rotations = search.travel_from(v, changed);
+      kept += rotations > 0;
+      result.n_rotations += rotations;
+      result.n_travels += rotations > 0;
+    }
+    result.n_sequences += kept;
+    if (kept == 0) break;
+    retry = within_rings(t, n, changed, o.travel_rings + 3);
   }
   result.n_after = irregular_vertices(t, n);
   quadmesh::validate(mesh);

@@ -44,14 +44,15 @@ inline quadmesh::QuadMesh grid(int n) {
   return m;
 }
 
-/// The square [0, 3]^2 in the plane z = 0 as two triangles, with its four sides as one closed
-/// curve (curve 0): the surface under grid(3), ready to project onto.
+/// The square [0, side]^2 in the plane z = 0 as two triangles, with its four sides as one closed
+/// curve (curve 0): the surface under grid(side), ready to project onto.
 struct SquareTarget {
   spatial::TriangleQuery surface;
   ProjectionTarget target;
-  SquareTarget()
-      : surface((Eigen::MatrixXd(4, 3) << 0, 0, 0, 3, 0, 0, 3, 3, 0, 0, 3, 0).finished(),
-                (Eigen::MatrixXi(2, 3) << 0, 1, 2, 0, 2, 3).finished()),
+  explicit SquareTarget(double side = 3)
+      : surface(
+            (Eigen::MatrixXd(4, 3) << 0, 0, 0, side, 0, 0, side, side, 0, 0, side, 0).finished(),
+            (Eigen::MatrixXi(2, 3) << 0, 1, 2, 0, 2, 3).finished()),
         target{&surface, (Eigen::MatrixXi(4, 2) << 0, 1, 1, 2, 2, 3, 3, 0).finished(),
                Eigen::VectorXi::Zero(4)} {}
   SquareTarget(const SquareTarget&) = delete;

@@ -109,7 +109,39 @@ TEST_CASE("rotate_singularities leaves a regular grid as it is", "[subdivide]") 
   const subdivide::SingularityRotation r = subdivide::rotate_singularities(square.target, m);
   CHECK(r.n_before == 0);
   CHECK(r.n_after == 0);
-  CHECK(r.n_sweeps == 1);
+  CHECK(r.n_sweeps == 2);  // one of the short search, one of the longer
   CHECK(m.Q == before.Q);
   CHECK(m.V == before.V);
+}
+
+TEST_CASE("rotate_singularities brings two separated 3-5 pairs of a grid back together",
+          "[subdivide]") {
+  // grid(8) with its edge (40, 41) rotated and then two rotations that keep four irregular
+  // vertices but move the pairs apart (found by a random search over the topology): the short
+  // search keeps nothing here, the longer one turns the grid back.
+  const quadmesh::QuadMesh regular = grid(8);
+  quadmesh::QuadMesh separated = regular;
+  separated.Q.row(21) << 41, 32, 23, 24;
+  separated.Q.row(28) << 32, 41, 50, 49;
+  separated.Q.row(29) << 24, 33, 42, 41;
+  separated.Q.row(36) << 49, 40, 31, 32;
+  subdivide::test::SquareTarget square(8);
+
+  quadmesh::QuadMesh m = separated;
+  subdivide::SingularityRotationOptions short_only;
+  short_only.travel_depth = 0;
+  const subdivide::SingularityRotation s =
+      subdivide::rotate_singularities(square.target, m, short_only);
+  CHECK(s.n_before == 4);
+  CHECK(s.n_after == 4);
+  CHECK(s.n_travels == 0);
+
+  m = separated;
+  const subdivide::SingularityRotation r = subdivide::rotate_singularities(square.target, m);
+  CHECK(r.n_before == 4);
+  CHECK(r.n_after == 0);
+  CHECK(r.n_travels == 1);
+  CHECK(r.n_rotations >= 2);
+  CHECK(quad_sets(m) == quad_sets(regular));
+  for (const double q : subdivide::test::quad_qualities(m)) CHECK(q > 0.99);
 }

@@ -23,8 +23,16 @@ struct SingularityRotationOptions {
   /// ... and they are no further from the input surface than before, nor the surface under them
   /// further from them, or by at most this fraction of their mean edge length.
   double surface_slack = 0.01;
+  /// ... and, for the longer search's sequences, their largest aspect ratio (longest / shortest
+  /// edge) is at most this or what it was.
+  double max_aspect_ratio = 3.0;
   int max_tries = 8;    ///< sequences tried on the geometry per vertex, best first
   int max_sweeps = 10;  ///< passes over the irregular vertices, until one keeps nothing
+  /// The longer search (rotate_singularities): rotations per sequence (0: none), ...
+  int travel_depth = 6;
+  int travel_rings = 5;      ///< ... within this many edges of the vertex it starts from, ...
+  int travel_states = 4000;  ///< ... and at most this many states per level
+  int travel_tries = 4;      ///< sequences of the longer search tried on the geometry per vertex
 };
 
 struct SingularityRotation {
@@ -33,6 +41,7 @@ struct SingularityRotation {
   int n_sequences = 0;  ///< sequences kept
   int n_rotations = 0;  ///< edge rotations in them
   int n_sweeps = 0;     ///< passes made
+  int n_travels = 0;    ///< sequences of the longer search kept (counted in n_sequences too)
 };
 
 /// What an irregular vertex costs: 0 if its valence is regular (4 edges inside the surface, on a
@@ -51,8 +60,14 @@ int irregularity(int valence, bool on_boundary, bool corner);
 /// halfway to the mean of the points that would make each of their quads a parallelogram, each
 /// projected onto the input, and the first sequence whose quads pass o.min_quality and
 /// o.surface_slack (above) is kept; if none does, the vertex is left as it is. Sweeps repeat until
-/// one keeps nothing or o.max_sweeps. `mesh` is in the target's coordinates and on the input; its
-/// vertices, curves and corners are unchanged, Q and V change.
+/// one keeps nothing or o.max_sweeps. Then a longer search lets an irregular pair travel to its
+/// partner: from each irregular vertex, breadth first, sequences of up to o.travel_depth
+/// rotations of the edges of the quads at irregular vertices within o.travel_rings edges of it,
+/// every rotation but the last leaving the number of irregular vertices as it was (states with
+/// the same irregular vertices and valences are visited once) and the last lowering it; the
+/// shortest (best first among equal lengths, at most o.travel_tries) are tried on the geometry
+/// as above, with the aspect-ratio test too, and sweeps repeat as before. `mesh` is in the target's
+/// coordinates and on the input; its vertices, curves and corners are unchanged, Q and V change.
 SingularityRotation rotate_singularities(const ProjectionTarget& target, quadmesh::QuadMesh& mesh,
                                          const SingularityRotationOptions& o = {});
 
