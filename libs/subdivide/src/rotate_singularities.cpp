@@ -531,6 +531,30 @@ std::vector<char> within_rings(const RotatableQuads& t, int n, const std::vector
   return near;
 }
 
+/// Sweeps over the irregular vertices in index order, calling improve(v, changed) (which returns
+/// the rotations it kept and adds the vertices it changed), until a sweep keeps nothing or
+/// `max_sweeps`; after the first, a sweep retries only the vertices within `retry_rings` of a
+/// change of the sweep before. Adds to result's sweeps, sequences and rotations.
+template <class Improve>
+void sweep_until_settled(const RotatableQuads& t, int n, int max_sweeps, int retry_rings,
+                         SingularityRotation& result, Improve improve) {
+  std::vector<char> retry(static_cast<std::size_t>(n), 1);
+  for (int sweep = 0; sweep < max_sweeps; ++sweep) {
+    ++result.n_sweeps;
+    int kept = 0;
+    std::vector<int> changed;
+    for (int v = 0; v < n; ++v) {
+      if (!retry[v] || t.irregularity_at(v) == 0) continue;
+      const int rotations = improve(v, changed);
+      kept += rotations > 0;
+      result.n_rotations += rotations;
+    }
+    result.n_sequences += kept;
+    if (kept == 0) return;
+    retry = within_rings(t, n, changed, retry_rings);
+  }
+}
+
 int irregular_vertices(const RotatableQuads& t, int n) {
   int count = 0;
   for (int v = 0; v < n; ++v) count += t.irregularity_at(v) > 0;
@@ -556,39 +580,17 @@ SingularityRotation rotate_singularities(const ProjectionTarget& target, quadmes
   // A vertex's search sees its two edge rings and the geometry checks the quads one ring
   // further: a vertex farther than four rings from every change of a sweep would find what it
   // found in that sweep, so the next sweep retries only the vertices nearer than that.
-  std::vector<char> retry(static_cast<std::size_t>(n), 1);
-  for (int sweep = 0; sweep < o.max_sweeps; ++sweep) {
-    ++result.n_sweeps;
-    int kept = 0;
-    std::vector<int> changed;
-    for (int v = 0; v < n; ++v) {
-      if (!retry[v] || t.irregularity_at(v) == 0) continue;
-      const int rotations = search.improve_around(v, changed);
-      kept += rotations > 0;
-      result.n_rotations += rotations;
-    }
-    result.n_sequences += kept;
-    if (kept == 0) break;
-    retry = within_rings(t, n, changed, 4);
-  }
-  // Then the longer search, from every irregular vertex the short one could not improve.
-  // Its search from a vertex sees o.travel_rings edge rings and its geometry checks three more,
-  // so later sweeps again retry only the vertices that near a change.
-  retry.assign(static_cast<std::size_t>(n), 1);
-  for (int sweep = 0; o.travel_depth > 0 && sweep < o.max_sweeps; ++sweep) {
-    ++result.n_sweeps;
-    int kept = 0;
-    std::vector<int> changed;
-    for (int v = 0; v < n; ++v) {
-      if (!retry[v] || t.irregularity_at(v) == 0) continue;
-      const int rotations = search.travel_from(v, changed);
-      kept += rotations > 0;
-      result.n_rotations += rotations;
-      result.n_travels += rotations > 0;
-    }
-    result.n_sequences += kept;
-    if (kept == 0) break;
-    retry = within_rings(t, n, changed, o.travel_rings + 3);
+  sweep_until_settled(t, n, o.max_sweeps, 4, result, [&](int v, std::vector<int>& changed) {
+    return search.improve_around(v, changed);
+  });
+  // Then the longer search. From a vertex it sees o.travel_rings edge rings and its geometry
+  // checks three more.
+  if (o.travel_depth > 0) {
+    const int before = result.n_sequences;
+    sweep_until_settled(
+        t, n, o.max_sweeps, o.travel_rings + 3, result,
+        [&](int v, std::vector<int>& changed) { return search.travel_from(v, changed); });
+    result.n_travels = result.n_sequences - before;
   }
   result.n_after = irregular_vertices(t, n);
   quadmesh::validate(mesh);
