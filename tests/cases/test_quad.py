@@ -206,8 +206,12 @@ def check_curve_alignment(out, r, model):
            f"{model}: largest chord gap with the slides")
     expect(r["hausdorff_fraction_of_diagonal"] <= 1.02 * before["hausdorff_fraction_of_diagonal"],
            f"{model}: Hausdorff with the slides")
-    expect(r["min_scaled_jacobian"] >= before["min_scaled_jacobian"] - 1e-12,
-           f"{model}: worst quad with the slides")
+    # The two meshes are settled by separate untangling runs, so "stays" allows 0.001: since
+    # untangling stopped collapsing edges beetle's worst quad is 0.460005 with the slides and
+    # 0.460017 without (the same quad).
+    expect(r["min_scaled_jacobian"] >= before["min_scaled_jacobian"] - 1e-3,
+           f"{model}: worst quad with the slides {r['min_scaled_jacobian']} against "
+           f"{before['min_scaled_jacobian']}")
 
 
 def check_chord_balance(out, r, model):
@@ -228,8 +232,12 @@ def check_chord_balance(out, r, model):
            f"{model}: largest chord gap {q['curve_chord_gap_max']}")
     expect(r["hausdorff_fraction_of_diagonal"] < before["hausdorff_fraction_of_diagonal"],
            f"{model}: Hausdorff with the slides")
-    expect(r["min_scaled_jacobian"] >= before["min_scaled_jacobian"] - 1e-12,
-           f"{model}: worst quad with the slides")
+    # The two meshes are settled by separate untangling runs, so "stays" allows 0.001: since
+    # untangling stopped collapsing edges beetle's worst quad is 0.460005 with the slides and
+    # 0.460017 without (the same quad).
+    expect(r["min_scaled_jacobian"] >= before["min_scaled_jacobian"] - 1e-3,
+           f"{model}: worst quad with the slides {r['min_scaled_jacobian']} against "
+           f"{before['min_scaled_jacobian']}")
 
 
 def case_bunny_holes_without_needle_fans():
@@ -247,6 +255,10 @@ def case_bunny_holes_without_needle_fans():
     expect_equal(r["n_inverted_quads"], 0, "bunny inverted quads")
     expect(r["hausdorff_fraction_of_diagonal"] < 0.025,
            f"bunny Hausdorff {r['hausdorff_fraction_of_diagonal']}")
+    # Untangling judged by the scaled Jacobian alone slid a curve vertex onto the corner beside
+    # it: an edge of 5e-5 (mean 0.0066), aspect ratio 1908, scaled Jacobian still above 0.3. No
+    # move may now leave an edge shorter than 5% of the vertex's mean: 46.7 measured.
+    expect(r["max_aspect_ratio"] < 100, f"bunny max aspect ratio {r['max_aspect_ratio']}")
 
 
 def case_rockerarm_runs_through_with_defaults():

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -24,6 +25,9 @@ constexpr int kSmoothSweeps = 4;
 constexpr double kSoftMinimumSharpness = 60.0;
 /// optimise_patch gives up after this many trial positions per patch.
 constexpr int kPatchEvaluations = 20000;
+/// No move leaves a vertex's edge shorter than this fraction of the mean of its edges before
+/// (shortest_edge_allowed).
+constexpr double kShortestEdge = 0.05;
 
 struct Incidence {
   std::vector<std::vector<std::pair<int, int>>> quads;  ///< per vertex: (quad, corner k)
@@ -102,6 +106,24 @@ double mean_edge_length(const quadmesh::QuadMesh& m, const Incidence& inc, int v
   return sum / static_cast<double>(2 * inc.quads[v].size());
 }
 
+/// Length of the shortest quad edge at v.
+double shortest_edge_length(const quadmesh::QuadMesh& m, const Incidence& inc, int v) {
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const auto& [q, k] : inc.quads[v])
+    shortest = std::min({shortest, (m.V.row(m.Q(q, (k + 1) % 4)) - m.V.row(v)).norm(),
+                         (m.V.row(m.Q(q, (k + 3) % 4)) - m.V.row(v)).norm()});
+  return shortest;
+}
+
+/// How short a move may leave v's edges: kShortestEdge of their mean length before the move, or
+/// the shortest before if that was shorter still. The scaled Jacobian judges a corner by its
+/// edges' directions alone, so it cannot see an edge collapse: judged by it alone, untangling
+/// slid a curve vertex of bunny onto the corner beside it (an edge of 5e-5 against a mean of
+/// 0.085, a quad of aspect ratio 1908 that still had a scaled Jacobian above 0.3).
+double shortest_edge_allowed(const quadmesh::QuadMesh& m, const Incidence& inc, int v) {
+  return std::min(shortest_edge_length(m, inc, v), kShortestEdge * mean_edge_length(m, inc, v));
+}
+
 /// How far v's quads stray from the input surface: the largest distance to it from their
 /// centres and from the midpoints of their edges at v.
 double surface_gap(const ProjectionTarget& t, const quadmesh::QuadMesh& m, const Incidence& inc,
@@ -159,13 +181,14 @@ Eigen::Vector3d best_move(const ProjectionTarget& target, quadmesh::QuadMesh& m,
   Eigen::Vector3d best = old;
   Local best_local = around(m, inc, v);
   const int inverted_before = best_local.inverted;
+  const double edge_allowed = shortest_edge_allowed(m, inc, v);
   const double gap_allowed =
       keep_to_surface ? std::max(surface_gap(target, m, inc, v), 0.01 * mean_edge_length(m, inc, v))
                       : 0.0;
   auto consider = [&](const Eigen::Vector3d& p) {
     m.V.row(v) = p.transpose();
     const Local l = around(m, inc, v);
-    if (!l.better_than(best_local)) return;
+    if (!l.better_than(best_local) || shortest_edge_length(m, inc, v) < edge_allowed) return;
     if (keep_to_surface && l.inverted >= inverted_before &&
         surface_gap(target, m, inc, v) > gap_allowed)
       return;
@@ -270,7 +293,11 @@ bool optimise_patch(const ProjectionTarget& target, quadmesh::QuadMesh& m, const
   const Patch p = patch_around(m, inc, fixed, q0);
   if (p.vertices.empty()) return false;
   std::vector<Eigen::Vector3d> start;
-  for (int v : p.vertices) start.emplace_back(m.V.row(v));
+  std::vector<double> edge_allowed;
+  for (int v : p.vertices) {
+    start.emplace_back(m.V.row(v));
+    edge_allowed.push_back(shortest_edge_allowed(m, inc, v));
+  }
   const std::vector<double> before = patch_quality(m, p);
   double h = 0.0;
   for (int v : p.vertices) h += mean_edge_length(m, inc, v);
@@ -279,7 +306,8 @@ bool optimise_patch(const ProjectionTarget& target, quadmesh::QuadMesh& m, const
   int evaluations = 0;
   for (double r = 0.5; r >= 1.0 / 64.0 && evaluations < kPatchEvaluations;) {
     bool improved = false;
-    for (int v : p.vertices) {
+    for (std::size_t i = 0; i < p.vertices.size(); ++i) {
+      const int v = p.vertices[i];
       const Eigen::Vector3d old = m.V.row(v), n = average_normal(m, inc, v);
       const Eigen::Vector3d t1 = any_perpendicular(n), t2 = n.cross(t1);
       Eigen::Vector3d best = old;
@@ -287,6 +315,7 @@ bool optimise_patch(const ProjectionTarget& target, quadmesh::QuadMesh& m, const
         const double a = k * 0.785398163397448;
         m.V.row(v) =
             project(target, m, v, old + r * h * (std::cos(a) * t1 + std::sin(a) * t2)).transpose();
+        if (shortest_edge_length(m, inc, v) < edge_allowed[i]) continue;
         const double x = soft_minimum(patch_quality(m, p));
         if (x > value + 1e-12) value = x, best = m.V.row(v).transpose();
       }
