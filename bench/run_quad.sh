@@ -34,14 +34,14 @@ for m in sys.argv[1:]:
           f"{st['quad']['timings']['total']:.2f} | {total:.2f} | {p['n_cells_parameterised']}/{p['n_cells']} | "
           f"{p['n_nodes_kept']} | {p['distortion_mean']:.2f} ({p['distortion_mean_initial']:.1f}) |")
 print()
-print("| model | quads | singularities (int/bdry) | inverted | min SJ | p01 SJ | mean SJ | mean abs(angle-90) deg | Hausdorff % diag | feature alignment | size fidelity RMS log2 |")
-print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+print("| model | quads | singularities (int/bdry) | inverted | min SJ | p01 SJ | mean SJ | mean abs(angle-90) deg | max aspect ratio | Hausdorff % diag | feature alignment | size fidelity RMS log2 |")
+print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
 for m in sys.argv[1:]:
     for tag, rep in (("", "report.json"), (" CC1", "report-cc1.json")):
         r = load(m, rep)["metrics"]
         print(f"| {m}{tag} | {r['n_quads']} | {r['n_interior_singularities']}/{r['n_boundary_singularities']} | "
               f"{r['n_inverted_quads']} | {r['min_scaled_jacobian']:.3f} | {r['p01_scaled_jacobian']:.3f} | "
               f"{r['mean_scaled_jacobian']:.3f} | {r['mean_angle_deviation_deg']:.1f} | "
-              f"{100 * r['hausdorff_fraction_of_diagonal']:.2f} | {r['feature_alignment_fraction']:.3f} | "
+              f"{r['max_aspect_ratio']:.1f} | {100 * r['hausdorff_fraction_of_diagonal']:.2f} | {r['feature_alignment_fraction']:.3f} | "
               f"{r['size_rms_log2_ratio']:.3f} |")
 PY
