@@ -51,8 +51,10 @@ int optimise_patches(const ProjectionTarget& target, quadmesh::QuadMesh& m, doub
 /// their edges. Two orders are run from the same start: restrained, free, restrained at + 0.1;
 /// and free, restrained at + 0.1. The first is kept unless it leaves more quads inverted
 /// or its worst scaled Jacobian is lower by more than 0.01. Then optimise_patches, and at most 4
-/// restrained sweeps over the vertices of quads below 0.75. `m` is
-/// in the coordinates of the projection target.
+/// restrained sweeps over the vertices of quads below 0.75. No move (here or in
+/// optimise_patches) leaves an edge at a moved vertex shorter than 5% of the mean of its edges
+/// before the move, or than its shortest edge then if that was shorter: the scaled Jacobian
+/// cannot see an edge collapse. `m` is in the coordinates of the projection target.
 UntangleResult untangle(const ProjectionTarget& target, quadmesh::QuadMesh& m,
                         double threshold = 0.3, int max_sweeps = 20);
 
