@@ -114,29 +114,29 @@ class RotatableQuads {
 
   /// The change of the number of irregular vertices if r were applied (negative: fewer).
   int count_change(const EdgeRotation& r) const {
-    int change = 0;
-    for (int k = 0; k < 2; ++k) {
-      const int l = r.lost[k], g = r.gained[k];
-      change += (irregularity(valence(l) - 1, boundary_[l] != 0, corner(l)) > 0) -
-                (irregularity_at(l) > 0);
-      change += (irregularity(valence(g) + 1, boundary_[g] != 0, corner(g)) > 0) -
-                (irregularity_at(g) > 0);
-    }
-    return change;
+    return change_of(r, [](int cost) { return cost > 0 ? 1 : 0; });
   }
 
   /// The change of the total irregularity if r were applied (negative: better).
   int irregularity_change(const EdgeRotation& r) const {
+    return change_of(r, [](int cost) { return cost; });
+  }
+
+ private:
+  /// The change of the sum of f(irregularity) over the four vertices r changes if it were applied.
+  template <class F>
+  int change_of(const EdgeRotation& r, F f) const {
     int change = 0;
     for (int k = 0; k < 2; ++k) {
       const int l = r.lost[k], g = r.gained[k];
-      change += irregularity(valence(l) - 1, boundary_[l] != 0, corner(l)) - irregularity_at(l);
-      change += irregularity(valence(g) + 1, boundary_[g] != 0, corner(g)) - irregularity_at(g);
+      change +=
+          f(irregularity(valence(l) - 1, boundary_[l] != 0, corner(l))) - f(irregularity_at(l));
+      change +=
+          f(irregularity(valence(g) + 1, boundary_[g] != 0, corner(g))) - f(irregularity_at(g));
     }
     return change;
   }
 
- private:
   void set(int q, const Quad& from, const Quad& to) {
     for (int v : from) std::erase(vertex_quads_[v], q);
     for (int k = 0; k < 4; ++k) m_.Q(q, k) = to[k];
@@ -489,17 +489,18 @@ class SequenceSearch {
     const std::vector<Eigen::Vector3d> smoothed = positions(m, reshaped.vertices);
     set_positions(m, reshaped.vertices, saved);
     for (auto r = sequence.rbegin(); r != sequence.rend(); ++r) t_.undo(*r);
-    const bool aspect_kept =
-        !limit_aspect ||
-        aspect_after <= std::max(worst_aspect_ratio(m, reshaped.quads), o_.max_aspect_ratio);
-    const double gap_before = aspect_kept ? surface_gap(surface_, m, reshaped.quads) : 0.0;
-    const std::vector<Eigen::Vector3d> under =
-        aspect_kept ? surface_under(surface_, m, reshaped.quads) : std::vector<Eigen::Vector3d>{};
-    const double reach_before = aspect_kept ? distance_to_quads(under, m, reshaped.quads) : 0.0;
+    if (limit_aspect &&
+        aspect_after > std::max(worst_aspect_ratio(m, reshaped.quads), o_.max_aspect_ratio)) {
+      for (const EdgeRotation& r : sequence) t_.apply(r);  // positions are `saved` already
+      return false;
+    }
+    const double gap_before = surface_gap(surface_, m, reshaped.quads);
+    const std::vector<Eigen::Vector3d> under = surface_under(surface_, m, reshaped.quads);
+    const double reach_before = distance_to_quads(under, m, reshaped.quads);
     for (const EdgeRotation& r : sequence) t_.apply(r);
     set_positions(m, reshaped.vertices, smoothed);
     const double slack = o_.surface_slack * mean_edge_length(m, reshaped.quads);
-    if (aspect_kept && surface_gap(surface_, m, reshaped.quads) <= std::max(gap_before, slack) &&
+    if (surface_gap(surface_, m, reshaped.quads) <= std::max(gap_before, slack) &&
         distance_to_quads(under, m, reshaped.quads) <= std::max(reach_before, slack))
       return true;
     set_positions(m, reshaped.vertices, saved);
