@@ -259,6 +259,10 @@ def case_bunny_holes_without_needle_fans():
     # it: an edge of 5e-5 (mean 0.0066), aspect ratio 1908, scaled Jacobian still above 0.3. No
     # move may now leave an edge shorter than 5% of the vertex's mean: 46.7 measured.
     expect(r["max_aspect_ratio"] < 100, f"bunny max aspect ratio {r['max_aspect_ratio']}")
+    # A rotation may let its quads stray from the surface by 1% of an edge more than before:
+    # bunny's coarse quads over its curved parts admitted no rotation at all when they could not
+    # stray further (254 singularities then, 222 measured now).
+    expect(r["n_singularities"] < 240, f"bunny singularities {r['n_singularities']}")
 
 
 def case_rockerarm_runs_through_with_defaults():

@@ -499,9 +499,12 @@ class SequenceSearch {
     const double reach_before = distance_to_quads(under, m, reshaped.quads);
     for (const EdgeRotation& r : sequence) t_.apply(r);
     set_positions(m, reshaped.vertices, smoothed);
+    // Each distance may grow by the slack: a region that already strays (a coarse quad over a
+    // curved part) would otherwise admit no change at all (bunny 254 -> 222 singularities,
+    // beetle 199 -> 180; docs/DESIGN.md "Rotations: surface slack added").
     const double slack = o_.surface_slack * mean_edge_length(m, reshaped.quads);
-    if (surface_gap(surface_, m, reshaped.quads) <= std::max(gap_before, slack) &&
-        distance_to_quads(under, m, reshaped.quads) <= std::max(reach_before, slack))
+    if (surface_gap(surface_, m, reshaped.quads) <= gap_before + slack &&
+        distance_to_quads(under, m, reshaped.quads) <= reach_before + slack)
       return true;
     set_positions(m, reshaped.vertices, saved);
     return false;

@@ -21,7 +21,7 @@ struct SingularityRotationOptions {
   /// it smooths) has a scaled Jacobian of at least this after smoothing, ...
   double min_quality = 0.3;
   /// ... and they are no further from the input surface than before, nor the surface under them
-  /// further from them, or by at most this fraction of their mean edge length.
+  /// further from them, by more than this fraction of their mean edge length.
   double surface_slack = 0.01;
   /// ... and, for the longer search's sequences, their largest aspect ratio (longest / shortest
   /// edge) is at most this or what it was.
