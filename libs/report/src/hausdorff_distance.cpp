@@ -10,14 +10,16 @@ namespace {
 
 constexpr int kMaxSubdivision = 32;
 
-/// Max and weighted sum of distances of a sample set.
+/// Max and weighted sum of distances of a sample set, and the first sample at the max.
 struct OneSided {
   double max = 0, weighted_sum = 0, weight = 0;
+  Eigen::Vector3d farthest = Eigen::Vector3d::Zero();
   long n = 0;
   int hint = -1;
   void add(const TriangleQuery& target, const Eigen::Vector3d& p, double w) {
     const SurfaceHit hit = target.closest(p, hint);
     hint = hit.face;
+    if (n == 0 || hit.distance > max) farthest = p;
     max = std::max(max, hit.distance);
     weighted_sum += w * hit.distance;
     weight += w;
@@ -105,6 +107,8 @@ DistanceFigures distance_figures(const TriangleQuery& quad_surface, const Triang
   out.hausdorff_quad_to_input = q2i.max;
   out.hausdorff_input_to_quad = i2q.max;
   out.hausdorff = std::max(q2i.max, i2q.max);
+  out.farthest_quad_sample = q2i.farthest;
+  out.farthest_input_sample = i2q.farthest;
   out.mean_distance = 0.5 * (q2i.mean() + i2q.mean());
   out.n_quad_samples = q2i.n;
   out.n_input_samples = i2q.n;

@@ -35,12 +35,16 @@ Json valence_json(const ValenceFigures& v) {
               {"n_nonmanifold_edges", v.n_nonmanifold_edges}};
 }
 
+Json point_json(const Eigen::Vector3d& p) {
+  return Json{p.x(), p.y(), p.z()};
+}
+
 Json worst_quads_json(const std::vector<WorstQuad>& worst) {
   Json out = Json::array();
   for (const WorstQuad& w : worst)
     out.push_back(Json{{"quad", w.quad},
                        {"scaled_jacobian", number(w.scaled_jacobian)},
-                       {"centroid", {w.centroid.x(), w.centroid.y(), w.centroid.z()}}});
+                       {"centroid", point_json(w.centroid)}});
   return out;
 }
 
@@ -67,6 +71,8 @@ Json distance_json(const DistanceFigures& d) {
                fraction_of(d.hausdorff_quad_to_input, d.diagonal)},
               {"hausdorff_input_to_quad_fraction_of_diagonal",
                fraction_of(d.hausdorff_input_to_quad, d.diagonal)},
+              {"hausdorff_quad_to_input_at", point_json(d.farthest_quad_sample)},
+              {"hausdorff_input_to_quad_at", point_json(d.farthest_input_sample)},
               {"mean_distance_fraction_of_diagonal", fraction_of(d.mean_distance, d.diagonal)},
               {"distance_sample_spacing", number(d.sample_spacing)},
               {"n_quad_surface_samples", d.n_quad_samples},
@@ -138,6 +144,14 @@ std::string summary_table(const QualityReport& r) {
   s += line("aspect ratio max", r.shape.max_aspect_ratio);
   s += line("aspect ratio mean", r.shape.mean_aspect_ratio);
   s += line("Hausdorff distance", d.hausdorff / diag, "of bbox diagonal");
+  {
+    const bool input_side = d.hausdorff_input_to_quad >= d.hausdorff_quad_to_input;
+    const Eigen::Vector3d& p = input_side ? d.farthest_input_sample : d.farthest_quad_sample;
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "  %-36s %12s at (%.6g, %.6g, %.6g)\n", "farthest point",
+                  input_side ? "input" : "quad mesh", p.x(), p.y(), p.z());
+    s += buf;
+  }
   s += line("mean distance", d.mean_distance / diag, "of bbox diagonal");
   s += line("feature alignment (all curves)", r.alignment.fraction, "of curve length");
   s += line("feature alignment (boundary)", r.alignment.fraction_boundary, "of curve length");

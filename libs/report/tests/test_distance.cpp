@@ -47,4 +47,23 @@ TEST_CASE("a quad mesh covering half the input sees the other half from the inpu
   const DistanceFigures d = measure(m, s);
   CHECK(d.hausdorff_quad_to_input == Approx(0.0).margin(1e-12));
   CHECK(d.hausdorff_input_to_quad == Approx(1.5));
+  // The farthest input sample is on the far side y = 3, and it is an input point.
+  CHECK(d.farthest_input_sample.y() == Approx(3.0));
+  CHECK(d.farthest_input_sample.z() == Approx(0.0).margin(1e-12));
+  CHECK(d.farthest_input_sample.x() >= -1e-12);
+  CHECK(d.farthest_input_sample.x() <= 3.0 + 1e-12);
+}
+
+TEST_CASE("the farthest quad-surface sample is where the quads leave the input") {
+  // Quads: the grid with one interior vertex raised by 0.4; the input stays flat. The quad
+  // surface's farthest sample is that vertex, at distance 0.4.
+  const auto s = test::grid_surface(6, 0.5);
+  auto m = test::grid_quad_mesh(6, 0.5);
+  const int raised = 3 * 7 + 3;  // (1.5, 1.5)
+  m.V(raised, 2) = 0.4;
+  const DistanceFigures d = measure(m, s);
+  CHECK(d.hausdorff_quad_to_input == Approx(0.4));
+  CHECK(d.farthest_quad_sample.x() == Approx(1.5));
+  CHECK(d.farthest_quad_sample.y() == Approx(1.5));
+  CHECK(d.farthest_quad_sample.z() == Approx(0.4));
 }

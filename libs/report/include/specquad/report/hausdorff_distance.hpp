@@ -24,6 +24,10 @@ struct DistanceFigures {
   double hausdorff_quad_to_input = 0;  ///< max over quad-surface samples of the distance
   double hausdorff_input_to_quad = 0;  ///< max over input samples of the distance
   double mean_distance = 0;            ///< mean of the two area-weighted mean distances
+  /// Where the two maxima are: the quad-surface sample farthest from the input, and the input
+  /// sample farthest from the quads (the first in sampling order among equals), input units.
+  Eigen::Vector3d farthest_quad_sample = Eigen::Vector3d::Zero();
+  Eigen::Vector3d farthest_input_sample = Eigen::Vector3d::Zero();
   double sample_spacing = 0;           ///< target spacing of quad-surface samples, input units
   long n_quad_samples = 0;
   long n_input_samples = 0;
