@@ -72,9 +72,10 @@ void write_qe_state(const QeResult& r, const QeProblem& p, const store::StateRea
   m["factor_ordering"] = r.ordering;
   m["rcond"] = r.rcond;
   m["iterations"] = r.iterations;
-  if (r.mode == Mode::Eigen) {
-    m["eigenvalue"] = r.eigenvalue;
-  } else if (r.solver == Solver::AugmentedCholmod) {
+  m["n_components"] = r.n_components;
+  m["n_eigen_components"] = r.n_eigen_components;
+  if (r.n_eigen_components > 0) m["eigenvalue"] = r.eigenvalue;
+  if (r.mode == Mode::Constrained && r.solver == Solver::AugmentedCholmod) {
     m["penalty"] = r.penalty;
     m["n_deflated"] = r.n_deflated;
   }

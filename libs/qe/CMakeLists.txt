@@ -11,7 +11,8 @@ add_library(specquad_qe
   src/kkt_umfpack.cpp
   src/augmented_cholmod.cpp
   src/constraint_space.cpp
-  src/eigen_mode.cpp)
+  src/eigen_mode.cpp
+  src/surface_components.cpp)
 target_include_directories(specquad_qe PUBLIC include PRIVATE src)
 target_link_libraries(specquad_qe
   PUBLIC specquad_core Eigen3::Eigen

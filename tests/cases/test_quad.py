@@ -4,6 +4,7 @@ import math
 
 from harness import expect, expect_equal, load_npy, metrics, run
 import harness
+from test_qe import icosphere  # the unit icosphere (vertices, faces)
 
 
 def example_args(model):
@@ -528,3 +529,105 @@ def case_wrong_states_are_refused():
         lines = [l for l in r.stderr.splitlines() if "error" in l]
         expect_equal(len(lines), 1, f"{exe}: error lines {r.stderr!r}")
         expect(not (out / "result").exists(), f"{exe}: wrote an output for a bad input")
+
+
+def write_pieces(path, pieces):
+    """Writes an OFF of several disjoint triangle meshes, each (V, F) moved by its offset."""
+    V, F = [], []
+    for verts, faces, offset in pieces:
+        base = len(V)
+        V += [tuple(c + o for c, o in zip(v, offset)) for v in verts]
+        F += [tuple(base + i for i in f) for f in faces]
+    path.write_text("OFF\n%d %d 0\n" % (len(V), len(F)) +
+                    "".join("%.17g %.17g %.17g\n" % v for v in V) +
+                    "".join("3 %d %d %d\n" % f for f in F))
+
+
+def unit_cube(n):
+    """The unit cube's surface, each face an n x n grid of squares split into two triangles
+    (CCW outward)."""
+    V, F, index = [], [], {}
+
+    def vertex(p):
+        if p not in index:
+            index[p] = len(V)
+            V.append(tuple(c / n for c in p))
+        return index[p]
+
+    for axis in range(3):
+        for side in (0, n):
+            for i in range(n):
+                for j in range(n):
+                    def at(a, b):
+                        p = [0, 0, 0]
+                        p[axis], p[(axis + 1) % 3], p[(axis + 2) % 3] = side, a, b
+                        return vertex(tuple(p))
+                    q = [at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)]
+                    if side == 0:
+                        q.reverse()
+                    F += [(q[0], q[1], q[2]), (q[0], q[2], q[3])]
+    return V, F
+
+
+def pieces_chain(name, mesh, *prep_args):
+    """Every stage from prep to quad on `mesh`, then mesh-report; returns (out, report metrics)."""
+    out = harness.OUT / name
+    run("prep-features", "--mesh", mesh, "--out", out / "prep", *prep_args)
+    run("build-operators", "--in", out / "prep", "--out", out / "ops")
+    run("solve-qe", "--in", out / "ops", "--out", out / "qe")
+    run("enhance-vibration", "--in", out / "qe", "--out", out / "vib")
+    run("extract-msc", "--in", out / "vib", "--out", out / "msc")
+    run("param-relax", "--in", out / "msc", "--out", out / "param")
+    run("subdivide", "--in", out / "param", "--out", out / "quad")
+    run("mesh-report", "--in", out / "quad", "--out", out / "report.json", "--quiet")
+    return out, json.loads((out / "report.json").read_text())["metrics"]
+
+
+def quads_beside(out, x_split):
+    """How many quads of the quad state lie left and right of the plane x = x_split (by their
+    first corner; the state is in the input's frame)."""
+    _, _, v = load_npy(out / "quad" / "V.npy")
+    _, _, q = load_npy(out / "quad" / "Q.npy")
+    left = sum(1 for k in range(0, len(q), 4) if v[3 * q[k]] < x_split)
+    return left, len(q) // 4 - left
+
+
+def case_disjoint_pieces_each_get_their_own_qe():
+    """A mesh of several disjoint parts (an assembly): each connected piece is solved alone. Of
+    two spheres of different radii the eigen mode on the whole surface gave the eigenfunction of
+    one (the eigenvalue nearest lambda is one sphere's): f = 0 on the other, which got no layout
+    cells. A sphere beside a cube got f = 0 from the constrained solve, likewise."""
+    V, F = icosphere(3)
+    small = [tuple(0.8 * c for c in v) for v in V]
+    mesh = harness.OUT / "two_spheres.off"
+    write_pieces(mesh, [(V, F, (0, 0, 0)), (small, F, (3, 0, 0))])
+    out, r = pieces_chain("two_spheres", mesh, "--target-quads", "120")
+    qe = metrics(out / "qe")
+    print(f"two spheres: {qe['n_components']} pieces, {qe['n_eigen_components']} in eigen mode, "
+          f"{r['n_quads']} quads {quads_beside(out, 1.5)}, {r['n_singularities']} singularities, "
+          f"min SJ {r['min_scaled_jacobian']:.3f}")
+    expect_equal(qe["n_components"], 2, "two spheres: pieces")
+    expect_equal(qe["n_eigen_components"], 2, "two spheres: pieces in eigen mode")
+    expect(metrics(out / "msc")["euler_ok"], "two spheres: MSC Euler characteristic")
+    expect(r["pure_quad"] and r["n_inverted_quads"] == 0, "two spheres: pure quad, none inverted")
+    left, right = quads_beside(out, 1.5)
+    # Quads in proportion to area (1 : 0.64), within 30%.
+    expect(0.45 <= right / max(left, 1) <= 0.85, f"two spheres: {left} and {right} quads")
+
+    C, G = unit_cube(8)
+    mesh = harness.OUT / "cube_sphere.off"
+    write_pieces(mesh, [(C, G, (0, 0, 0)), (V, F, (3, 0, 0))])
+    out, r = pieces_chain("cube_sphere", mesh, "--target-quads", "300")
+    qe = metrics(out / "qe")
+    print(f"cube and sphere: mode {qe['mode']}, {qe['n_eigen_components']} of "
+          f"{qe['n_components']} pieces in eigen mode, {r['n_quads']} quads "
+          f"{quads_beside(out, 1.5)}, min SJ {r['min_scaled_jacobian']:.3f}, feature alignment "
+          f"{r['feature_alignment_fraction']:.3f}")
+    expect_equal(qe["mode"], "constrained", "cube and sphere: mode")
+    expect_equal((qe["n_components"], qe["n_eigen_components"]), (2, 1),
+                 "cube and sphere: pieces, pieces in eigen mode")
+    expect(r["pure_quad"] and r["n_inverted_quads"] == 0, "cube and sphere: pure quad, none inverted")
+    left, right = quads_beside(out, 1.5)
+    expect(left > 0 and right >= left, f"cube and sphere: {left} quads on the cube, {right} on "
+           "the sphere (the sphere has the larger area)")
+    expect(r["feature_alignment_fraction"] > 0.99, "cube and sphere: the cube's edges followed")

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "specquad/qe/cholmod_factor.hpp"
 #include "specquad/qe/quasi_eigenfunction.hpp"
@@ -56,6 +57,21 @@ QeResult solve_augmented_cholmod(const ScaledProblem& sp, double target, int max
 using EigenProgress = std::function<void(int, double)>;
 QeResult solve_eigen_mode(const QeProblem& problem, const FactorisationHook& hook,
                           const EigenProgress& progress = {});
+
+/// The connected pieces of the surface: the vertex sets of the connected components of L's
+/// pattern, each sorted, ordered by their smallest vertex.
+std::vector<std::vector<int>> connected_pieces(const SparseMatrix& L);
+
+/// A QE problem restricted to one connected piece: its vertices (the caller's numbering, the
+/// piece's vertex i is the caller's vertices[i]), the caller's rows of B it keeps (those whose
+/// first column lies on the piece), and L, W, mass, B, C renumbered. Throws SolverError if a row
+/// of L, W or a kept row of B reaches another piece.
+struct PieceProblem {
+  std::vector<int> vertices;
+  std::vector<int> constraint_rows;
+  QeProblem problem;
+};
+PieceProblem restrict_to_piece(const QeProblem& p, const std::vector<int>& vertices);
 
 /// Seconds since `start`.
 inline double seconds_since(std::chrono::steady_clock::time_point start) {

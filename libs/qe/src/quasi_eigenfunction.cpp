@@ -2,9 +2,11 @@
 
 #include "specquad/qe/quasi_eigenfunction.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "qe_detail.hpp"
 #include "specquad/core/errors.hpp"
@@ -148,10 +150,10 @@ SparseMatrix qe_hessian(const SparseMatrix& L, double lambda) {
   return H;
 }
 
-QeResult solve_quasi_eigenfunction(const QeProblem& problem, const QeOptions& options) {
-  validate_options(options);
-  validate_common(problem);
-  const Mode mode = resolve_mode(problem, options.mode);
+namespace {
+
+/// A connected surface (or one connected piece): the eigen mode or the constrained solve.
+QeResult solve_connected(const QeProblem& problem, const QeOptions& options, Mode mode) {
   QeResult result;
   if (mode == Mode::Eigen) {
     validate_eigen(problem);
@@ -174,6 +176,100 @@ QeResult solve_quasi_eigenfunction(const QeProblem& problem, const QeOptions& op
         detail::constraint_residual_max(problem.B, problem.C, result.f);
   }
   result.mode = mode;
+  return result;
+}
+
+/// The mode of one piece: eigen if asked for, or (auto) if the piece has no constraint row.
+Mode piece_mode(const detail::PieceProblem& piece, Mode requested, std::size_t index) {
+  if (requested == Mode::Eigen) return Mode::Eigen;
+  if (piece.problem.B.rows() > 0) return Mode::Constrained;
+  if (requested == Mode::Constrained)
+    throw InvalidInput(
+        "solve-qe: mode constrained needs constraints on every connected piece, "
+        "but piece " +
+        std::to_string(index) + " (" + std::to_string(piece.vertices.size()) +
+        " vertices, from vertex " + std::to_string(piece.vertices.front()) +
+        ") has none; use --mode auto, which gives it its Laplace eigenfunction");
+  return Mode::Eigen;
+}
+
+/// Adds piece result `r` (on `vertices`) into `total`: f scattered, timings, sizes and
+/// iterations summed, the first piece's ordering, the first eigen piece's eigenvalue and the
+/// first constrained piece's penalty, the smallest rcond.
+void add_piece(const QeResult& r, const std::vector<int>& vertices, bool first, QeResult& total) {
+  for (std::size_t i = 0; i < vertices.size(); ++i)
+    total.f[vertices[i]] = r.f[static_cast<Eigen::Index>(i)];
+  total.factor_seconds += r.factor_seconds;
+  total.solve_seconds += r.solve_seconds;
+  total.assemble_seconds += r.assemble_seconds;
+  total.factor_nnz += r.factor_nnz;
+  total.iterations += r.iterations;
+  total.n_deflated += r.n_deflated;
+  total.constraint_residual_max =
+      std::max(total.constraint_residual_max, r.constraint_residual_max);
+  total.rcond = first ? r.rcond : std::min(total.rcond, r.rcond);
+  if (first) total.ordering = r.ordering;
+  if (r.mode == Mode::Eigen && total.n_eigen_components++ == 0) total.eigenvalue = r.eigenvalue;
+  if (r.mode == Mode::Constrained && total.mode != Mode::Constrained) {
+    total.mode = Mode::Constrained;
+    total.penalty = r.penalty;
+  }
+}
+
+/// A surface of several connected pieces. Their problems do not couple (L, W and every
+/// constraint row stay within a piece), so each is solved alone, in its own mode: a piece
+/// without constraints would otherwise get f = 0 from the constrained solve, and the eigen mode
+/// on the whole surface would give an eigenfunction living on one piece (a repeated eigenvalue).
+/// An eigen piece's f (unit M-norm) is then scaled to the largest |f| of the constrained pieces,
+/// or of the first piece if none is constrained, so that every piece vibrates alike.
+QeResult solve_pieces(const QeProblem& problem, const QeOptions& options,
+                      const std::vector<std::vector<int>>& pieces) {
+  QeResult total;
+  total.f = Eigen::VectorXd::Zero(problem.L.rows());
+  total.mode = Mode::Eigen;
+  total.n_components = static_cast<int>(pieces.size());
+  std::vector<Mode> modes;
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const detail::PieceProblem piece = detail::restrict_to_piece(problem, pieces[k]);
+    modes.push_back(piece_mode(piece, options.mode, k));
+    add_piece(solve_connected(piece.problem, options, modes.back()), pieces[k], k == 0, total);
+  }
+  const auto largest = [&](const std::vector<int>& vertices) {
+    double m = 0.0;
+    for (int v : vertices) m = std::max(m, std::abs(total.f[v]));
+    return m;
+  };
+  double reference = 0.0;
+  for (std::size_t k = 0; k < pieces.size(); ++k)
+    if (modes[k] == Mode::Constrained) reference = std::max(reference, largest(pieces[k]));
+  if (reference == 0.0) reference = largest(pieces.front());
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    const double m = largest(pieces[k]);
+    if (modes[k] == Mode::Eigen && m > 0.0)
+      for (int v : pieces[k]) total.f[v] *= reference / m;
+  }
+  return total;
+}
+
+}  // namespace
+
+QeResult solve_quasi_eigenfunction(const QeProblem& problem, const QeOptions& options) {
+  validate_options(options);
+  validate_common(problem);
+  if (problem.B.rows() > 0 &&
+      (problem.B.cols() != problem.L.rows() || problem.C.size() != problem.B.rows()))
+    validate_constrained(problem);  // names the size that is wrong
+  // Without W no piece could take the eigen mode, so there is nothing to solve apart.
+  const std::vector<std::vector<int>> pieces = problem.W.rows() == problem.L.rows()
+                                                   ? detail::connected_pieces(problem.L)
+                                                   : std::vector<std::vector<int>>(1);
+  QeResult result;
+  if (pieces.size() == 1) {
+    result = solve_connected(problem, options, resolve_mode(problem, options.mode));
+    result.n_eigen_components = result.mode == Mode::Eigen ? 1 : 0;
+  } else {
+    result = solve_pieces(problem, options, pieces);
+  }
   result.solver = options.solver;
   result.energy = detail::qe_energy(problem.L, problem.lambda, result.f);
   result.blas = loaded_blas_libraries();

@@ -109,10 +109,18 @@ struct QeResult {
   std::string ordering;                ///< CHOLMOD's fill-reducing ordering ("amd", "metis", ...)
   int n_deflated = 0;                  ///< al-cholmod: nearly dependent constraint directions
                                        ///< handled exactly (deflated) in the CG
+  int n_components = 1;                ///< connected pieces of the surface, each solved alone
+  int n_eigen_components = 0;          ///< of them, solved in the eigen mode (mode is
+                                       ///< constrained if any piece is; eigenvalue is the
+                                       ///< first eigen piece's)
 };
 
-/// Solves the QE problem. Throws SolverError naming the number that went wrong (a singular KKT,
-/// a failed factorisation, no convergence) and what to change; InvalidInput for inconsistent sizes.
+/// Solves the QE problem. A surface of several connected pieces (L's pattern; only when W is
+/// given, as solve-qe always does) is solved piece by piece, each in its own mode under Mode::Auto
+/// (eigen iff the piece has no constraint row), an eigen piece's f scaled to the constrained
+/// pieces' largest |f| (or the first piece's). Throws SolverError naming the number that went wrong
+/// (a singular KKT, a failed factorisation, no convergence) and what to change; InvalidInput for
+/// inconsistent sizes, or for Mode::Constrained with a piece that has no constraints.
 QeResult solve_quasi_eigenfunction(const QeProblem& problem, const QeOptions& options);
 
 /// H = (L - lambda I)^T (L - lambda I), #V x #V symmetric positive semi-definite (eq. 14).

@@ -28,7 +28,7 @@ struct DistanceFigures {
   /// sample farthest from the quads (the first in sampling order among equals), input units.
   Eigen::Vector3d farthest_quad_sample = Eigen::Vector3d::Zero();
   Eigen::Vector3d farthest_input_sample = Eigen::Vector3d::Zero();
-  double sample_spacing = 0;           ///< target spacing of quad-surface samples, input units
+  double sample_spacing = 0;  ///< target spacing of quad-surface samples, input units
   long n_quad_samples = 0;
   long n_input_samples = 0;
 };
