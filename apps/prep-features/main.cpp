@@ -92,8 +92,9 @@ void add_options(CLI::App& app, Paths& p, prep::PrepOptions& o) {
       ->check(cli::at_least(3.0, "vertices"));
   app.add_flag("--repair", o.repair,
                "Repair what can be repaired without guessing: merge coincident vertices, drop "
-               "degenerate and duplicate faces, orient consistently (listed in the manifest; "
-               "default off)");
+               "degenerate and duplicate faces, orient consistently, drop disjoint parts too "
+               "small for the element size (fewer than 6 quads for a closed part, 1 for an open "
+               "one) (listed in the manifest; default off)");
 }
 
 void print_summary(const store::Json& m) {

@@ -42,6 +42,7 @@ Json clean_report_json(const mesh::CleanMeshReport& r) {
               {"flipped_faces", r.flipped_faces},
               {"triangulated_polygons", r.triangulated_polygons},
               {"triangles_from_polygons", r.triangles_from_polygons},
+              {"dropped_small_parts", r.dropped_small_parts},
               {"changes", r.changes}};
 }
 

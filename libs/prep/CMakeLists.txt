@@ -1,4 +1,4 @@
-add_library(specquad_prep src/prepare_surface.cpp)
+add_library(specquad_prep src/prepare_surface.cpp src/small_parts.cpp)
 target_include_directories(specquad_prep PUBLIC include)
 target_link_libraries(specquad_prep PUBLIC specquad_features specquad_mesh specquad_core)
 specquad_add_lib_tests(prep)

@@ -134,3 +134,50 @@ def case_repair_fixes_what_it_can():
     expect_equal(changes["merged_coincident_vertices"], 1, "merged vertices")
     expect_equal(changes["flipped_faces"], 1, "flipped faces")
     expect(len(changes["changes"]) >= 2, f"changes listed: {changes['changes']}")
+
+
+def square_with_speck(name):
+    """A unit square of 8 x 8 squares (128 triangles) and, far off, one tiny triangle: an assembly
+    with a loose speck that no quad can cover at 10 quads."""
+    n = 8
+    V = [(i / n, j / n, 0) for j in range(n + 1) for i in range(n + 1)]
+    F = []
+    for j in range(n):
+        for i in range(n):
+            a, b, c, d = j * (n + 1) + i, j * (n + 1) + i + 1, (j + 1) * (n + 1) + i + 1, \
+                (j + 1) * (n + 1) + i
+            F += [(a, b, c), (a, c, d)]
+    base = len(V)
+    V += [(3, 3, 0), (3.01, 3, 0), (3, 3.01, 0)]
+    F.append((base, base + 1, base + 2))
+    mesh = harness.OUT / f"{name}.off"
+    mesh.write_text("OFF\n%d %d 0\n" % (len(V), len(F)) +
+                    "".join("%.17g %.17g %.17g\n" % v for v in V) +
+                    "".join("3 %d %d %d\n" % f for f in F))
+    return mesh
+
+
+def case_part_too_small_for_the_element_size():
+    # Without --repair: one error line naming the part, what it would get and what to do (it
+    # reached build-operators before: "derivative stencil at vertex 81: 3 points ... do not
+    # determine a quadratic").
+    square_with_speck("speck")
+    line = expect_rejected("speck", None, "part 2 of 2", write=False)
+    for words in ("1 triangle", "open", "quads", "--repair"):
+        expect(words in line, f"speck: {words!r} not in {line!r}")
+
+
+def case_repair_drops_parts_too_small_for_the_element_size():
+    mesh = square_with_speck("speck_repaired")
+    state = harness.OUT / "speck_repaired.state"
+    run("prep-features", "--mesh", mesh, "--out", state, "--target-quads", 10, "--repair")
+    m = harness.metrics(state)
+    changes = m["mesh_changes"]
+    expect_equal(changes["dropped_small_parts"], 1, "dropped parts")
+    expect_equal(changes["dropped_unreferenced_vertices"], 3, "the speck's vertices")
+    expect(any("too small for the element size" in c for c in changes["changes"]),
+           f"changes listed: {changes['changes']}")
+    expect_equal(m["n_input_faces"], 129, "input faces counted as read")
+    expect_equal(m["n_boundary_loops"], 1, "the square's boundary alone")
+    # build-operators stopped at the speck before (a stencil of 3 points); now it runs.
+    run("build-operators", "--in", state, "--out", harness.OUT / "speck_repaired.ops")

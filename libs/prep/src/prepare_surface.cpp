@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <sstream>
 
 #include "specquad/core/errors.hpp"
 #include "specquad/core/log.hpp"
 #include "specquad/mesh/edge_topology.hpp"
+#include "specquad/prep/small_parts.hpp"
 
 namespace specquad::prep {
 namespace {
@@ -114,6 +116,47 @@ void prune_small_regions(const PrepOptions& o, const std::vector<std::array<int,
       features::prune_small_regions(s.V, s.F, s.features, quad_area, user_edges, o.corner_angle,
                                     &report, s.corner_report.removed);
   adopt_pruned(std::move(pruned), report, s.region_report, o, n_input_faces, s);
+}
+
+/// The parts of s too small for its element size (small_parts.hpp).
+std::vector<MeshPart> too_small_parts(const PreparedSurface& s) {
+  std::vector<MeshPart> small;
+  for (MeshPart& part : mesh_parts(s.V, s.F, s.r, s.lambda))
+    if (part.quads < fewest_quads(part)) small.push_back(std::move(part));
+  return small;
+}
+
+/// "part 2 of 3 (4 vertices, 4 triangles, closed, 0.0012% of the area) would get 0.031 quads,
+/// fewer than the 6 a closed part needs".
+std::string describe(const MeshPart& part, std::size_t n_parts) {
+  const auto two_digits = [](double x) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.2g", x);
+    return std::string(buffer);
+  };
+  std::ostringstream out;
+  out << "part " << part.index + 1 << " of " << n_parts << " (" << part.n_vertices << " vertices, "
+      << part.n_faces << (part.n_faces == 1 ? " triangle, " : " triangles, ")
+      << (part.closed ? "closed" : "open") << ", " << two_digits(100.0 * part.area_fraction)
+      << "% of the area) would get " << two_digits(part.quads) << " quads, fewer than the "
+      << fewest_quads(part) << (part.closed ? " a closed" : " an open") << " part needs";
+  return out.str();
+}
+
+/// The soup without the polygons of `parts` (vertex indices of `clean`); their points stay,
+/// unreferenced, so the input's vertex numbering is kept.
+mesh::PolygonSoup without_parts(const mesh::PolygonSoup& soup, const mesh::CleanMesh& clean,
+                                const std::vector<MeshPart>& parts) {
+  std::vector<char> dropped(static_cast<std::size_t>(clean.V.rows()), 0);
+  for (const MeshPart& part : parts)
+    for (int v : part.vertices) dropped[v] = 1;
+  mesh::PolygonSoup out;
+  out.points = soup.points;
+  for (const auto& polygon : soup.polygons) {
+    const int v = clean.vertex_of_input[polygon.front()];
+    if (v < 0 || !dropped[v]) out.polygons.push_back(polygon);
+  }
+  return out;
 }
 
 /// Drops angle corners the element size cannot resolve (thin_corners.hpp); the window is
@@ -228,6 +271,30 @@ PreparedSurface prepare_surface(const mesh::PolygonSoup& soup, const std::string
 
   start(timer, "density");
   density_and_lambda(o, static_cast<int>(clean.F.rows()), s);
+  const std::vector<MeshPart> small = too_small_parts(s);
+  if (!small.empty()) {
+    const std::size_t n_parts = mesh_parts(s.V, s.F, s.r, s.lambda).size();
+    if (!o.repair || small.size() == n_parts)
+      throw InvalidInput(label + ": " + describe(small.front(), n_parts) +
+                         (small.size() > 1 ? " (and " + std::to_string(small.size() - 1) + " more)"
+                                           : std::string()) +
+                         ": ask for more quads (--target-quads, QUADS), remove it" +
+                         (small.size() < n_parts ? ", or --repair to drop such parts" : ""));
+    // Again without them: lambda, the density and the normalisation follow the parts that stay.
+    int n_faces = 0;
+    for (const MeshPart& part : small) n_faces += part.n_faces;
+    PreparedSurface again =
+        prepare_surface(without_parts(soup, clean, small), label, user_edges, o, timer);
+    again.n_input_vertices = s.n_input_vertices;
+    again.clean_report.input_polygons = s.clean_report.input_polygons;
+    again.clean_report.dropped_small_parts += static_cast<std::int64_t>(small.size());
+    again.clean_report.changes.insert(
+        again.clean_report.changes.begin(),
+        "dropped " + std::to_string(small.size()) + " of " + std::to_string(n_parts) +
+            " connected parts too small for the element size (" + std::to_string(n_faces) +
+            " triangles; the first: " + describe(small.front(), n_parts) + ")");
+    return again;
+  }
   start(timer, "short features");
   prune_small_regions(o, fo.user_edges, static_cast<int>(clean.F.rows()), s);
   prune_close_features(o, fo.user_edges, static_cast<int>(clean.F.rows()), s);

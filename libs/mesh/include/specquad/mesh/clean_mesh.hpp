@@ -31,8 +31,11 @@ struct CleanMeshReport {
   std::int64_t flipped_faces = 0;                  ///< repair only (consistent orientation)
   std::int64_t triangulated_polygons = 0;          ///< polygons with more than 3 vertices
   std::int64_t triangles_from_polygons = 0;        ///< triangles those polygons became
-  std::vector<std::string> changes;                ///< e.g. "dropped 1113 unreferenced vertices"
-  std::vector<std::string> warnings;               ///< printed by the app as warnings
+  /// repair only: connected parts too small for the element size (prep-features, small_parts.hpp;
+  /// their vertices are counted as unreferenced too)
+  std::int64_t dropped_small_parts = 0;
+  std::vector<std::string> changes;   ///< e.g. "dropped 1113 unreferenced vertices"
+  std::vector<std::string> warnings;  ///< printed by the app as warnings
 };
 
 /// A clean triangle mesh and its relation to the input file's vertex numbering.
