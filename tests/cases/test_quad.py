@@ -592,6 +592,20 @@ def quads_beside(out, x_split):
     return left, len(q) // 4 - left
 
 
+def mesh_pieces(name, pieces, quads):
+    """Writes `pieces` (write_pieces) as one mesh and runs pieces_chain on it at `quads` quads;
+    prints the figures and returns (out, report metrics, qe metrics)."""
+    mesh = harness.OUT / f"{name}.off"
+    write_pieces(mesh, pieces)
+    out, r = pieces_chain(name, mesh, "--target-quads", str(quads))
+    qe = metrics(out / "qe")
+    print(f"{name}: mode {qe['mode']}, {qe['n_eigen_components']} of {qe['n_components']} pieces "
+          f"in eigen mode, {r['n_quads']} quads {quads_beside(out, 1.5)}, {r['n_singularities']} "
+          f"singularities, min SJ {r['min_scaled_jacobian']:.3f}, feature alignment "
+          f"{r['feature_alignment_fraction']}")
+    return out, r, qe
+
+
 def case_disjoint_pieces_each_get_their_own_qe():
     """A mesh of several disjoint parts (an assembly): each connected piece is solved alone. Of
     two spheres of different radii the eigen mode on the whole surface gave the eigenfunction of
@@ -599,13 +613,7 @@ def case_disjoint_pieces_each_get_their_own_qe():
     cells. A sphere beside a cube got f = 0 from the constrained solve, likewise."""
     V, F = icosphere(3)
     small = [tuple(0.8 * c for c in v) for v in V]
-    mesh = harness.OUT / "two_spheres.off"
-    write_pieces(mesh, [(V, F, (0, 0, 0)), (small, F, (3, 0, 0))])
-    out, r = pieces_chain("two_spheres", mesh, "--target-quads", "120")
-    qe = metrics(out / "qe")
-    print(f"two spheres: {qe['n_components']} pieces, {qe['n_eigen_components']} in eigen mode, "
-          f"{r['n_quads']} quads {quads_beside(out, 1.5)}, {r['n_singularities']} singularities, "
-          f"min SJ {r['min_scaled_jacobian']:.3f}")
+    out, r, qe = mesh_pieces("two_spheres", [(V, F, (0, 0, 0)), (small, F, (3, 0, 0))], 120)
     expect_equal(qe["n_components"], 2, "two spheres: pieces")
     expect_equal(qe["n_eigen_components"], 2, "two spheres: pieces in eigen mode")
     expect(metrics(out / "msc")["euler_ok"], "two spheres: MSC Euler characteristic")
@@ -615,14 +623,7 @@ def case_disjoint_pieces_each_get_their_own_qe():
     expect(0.45 <= right / max(left, 1) <= 0.85, f"two spheres: {left} and {right} quads")
 
     C, G = unit_cube(8)
-    mesh = harness.OUT / "cube_sphere.off"
-    write_pieces(mesh, [(C, G, (0, 0, 0)), (V, F, (3, 0, 0))])
-    out, r = pieces_chain("cube_sphere", mesh, "--target-quads", "300")
-    qe = metrics(out / "qe")
-    print(f"cube and sphere: mode {qe['mode']}, {qe['n_eigen_components']} of "
-          f"{qe['n_components']} pieces in eigen mode, {r['n_quads']} quads "
-          f"{quads_beside(out, 1.5)}, min SJ {r['min_scaled_jacobian']:.3f}, feature alignment "
-          f"{r['feature_alignment_fraction']:.3f}")
+    out, r, qe = mesh_pieces("cube_sphere", [(C, G, (0, 0, 0)), (V, F, (3, 0, 0))], 300)
     expect_equal(qe["mode"], "constrained", "cube and sphere: mode")
     expect_equal((qe["n_components"], qe["n_eigen_components"]), (2, 1),
                  "cube and sphere: pieces, pieces in eigen mode")
