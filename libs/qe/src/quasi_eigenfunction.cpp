@@ -179,16 +179,19 @@ QeResult solve_connected(const QeProblem& problem, const QeOptions& options, Mod
   return result;
 }
 
-/// The mode of one piece: eigen if asked for, or (auto) if the piece has no constraint row.
-Mode piece_mode(const detail::PieceProblem& piece, Mode requested, std::size_t index) {
+/// The mode of one piece: eigen if asked for, or (auto) if the piece has no constraint row;
+/// `index` is 0-based, `n_pieces` the count (messages number pieces from 1, as prep-features).
+Mode piece_mode(const detail::PieceProblem& piece, Mode requested, std::size_t index,
+                std::size_t n_pieces) {
   if (requested == Mode::Eigen) return Mode::Eigen;
   if (piece.problem.B.rows() > 0) return Mode::Constrained;
   if (requested == Mode::Constrained)
     throw InvalidInput(
         "solve-qe: mode constrained needs constraints on every connected piece, "
         "but piece " +
-        std::to_string(index) + " (" + std::to_string(piece.vertices.size()) +
-        " vertices, from vertex " + std::to_string(piece.vertices.front()) +
+        std::to_string(index + 1) + " of " + std::to_string(n_pieces) + " (" +
+        std::to_string(piece.vertices.size()) + " vertices, from vertex " +
+        std::to_string(piece.vertices.front()) +
         ") has none; use --mode auto, which gives it its Laplace eigenfunction");
   return Mode::Eigen;
 }
@@ -231,7 +234,7 @@ QeResult solve_pieces(const QeProblem& problem, const QeOptions& options,
   std::vector<Mode> modes;
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const detail::PieceProblem piece = detail::restrict_to_piece(problem, pieces[k]);
-    modes.push_back(piece_mode(piece, options.mode, k));
+    modes.push_back(piece_mode(piece, options.mode, k, pieces.size()));
     add_piece(solve_connected(piece.problem, options, modes.back()), pieces[k], k == 0, total);
   }
   const auto largest = [&](const std::vector<int>& vertices) {

@@ -115,6 +115,6 @@ TEST_CASE("a piece without constraints beside a constrained one takes the eigen 
     o.mode = Mode::Constrained;
     CHECK_THROWS_AS(solve_quasi_eigenfunction(both, o), InvalidInput);
     CHECK_THROWS_WITH(solve_quasi_eigenfunction(both, o),
-                      Catch::Contains("piece 1") && Catch::Contains("--mode auto"));
+                      Catch::Contains("piece 2 of 2") && Catch::Contains("--mode auto"));
   }
 }
