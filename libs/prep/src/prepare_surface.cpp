@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "specquad/core/errors.hpp"
@@ -159,6 +160,38 @@ mesh::PolygonSoup without_parts(const mesh::PolygonSoup& soup, const mesh::Clean
   return out;
 }
 
+/// If parts of s are too small for its element size: without --repair (or if every part is),
+/// throws InvalidInput naming the first; with it, prepares the soup again without them, so that
+/// lambda, the density and the normalisation follow the parts that stay, and returns that with
+/// the drop in its clean report. Returns nothing if no part is too small.
+std::optional<PreparedSurface> without_small_parts(
+    const mesh::PolygonSoup& soup, const mesh::CleanMesh& clean, const std::string& label,
+    const std::vector<std::array<int, 2>>& user_edges, const PrepOptions& o, PhaseTimer* timer,
+    const PreparedSurface& s) {
+  const std::vector<MeshPart> small = too_small_parts(s);
+  if (small.empty()) return std::nullopt;
+  const std::size_t n_parts = mesh_parts(s.V, s.F, s.r, s.lambda).size();
+  if (!o.repair || small.size() == n_parts)
+    throw InvalidInput(label + ": " + describe(small.front(), n_parts) +
+                       (small.size() > 1 ? " (and " + std::to_string(small.size() - 1) + " more)"
+                                         : std::string()) +
+                       ": ask for more quads (--target-quads, QUADS), remove it" +
+                       (small.size() < n_parts ? ", or --repair to drop such parts" : ""));
+  int n_faces = 0;
+  for (const MeshPart& part : small) n_faces += part.n_faces;
+  PreparedSurface again =
+      prepare_surface(without_parts(soup, clean, small), label, user_edges, o, timer);
+  again.n_input_vertices = s.n_input_vertices;
+  again.clean_report.input_polygons = s.clean_report.input_polygons;
+  again.clean_report.dropped_small_parts += static_cast<std::int64_t>(small.size());
+  again.clean_report.changes.insert(
+      again.clean_report.changes.begin(),
+      "dropped " + std::to_string(small.size()) + " of " + std::to_string(n_parts) +
+          " connected parts too small for the element size (" + std::to_string(n_faces) +
+          " triangles; the first: " + describe(small.front(), n_parts) + ")");
+  return again;
+}
+
 /// Drops angle corners the element size cannot resolve (thin_corners.hpp); the window is
 /// --corner-window local quad edges.
 void thin_corners(const PrepOptions& o, PreparedSurface& s) {
@@ -271,30 +304,9 @@ PreparedSurface prepare_surface(const mesh::PolygonSoup& soup, const std::string
 
   start(timer, "density");
   density_and_lambda(o, static_cast<int>(clean.F.rows()), s);
-  const std::vector<MeshPart> small = too_small_parts(s);
-  if (!small.empty()) {
-    const std::size_t n_parts = mesh_parts(s.V, s.F, s.r, s.lambda).size();
-    if (!o.repair || small.size() == n_parts)
-      throw InvalidInput(label + ": " + describe(small.front(), n_parts) +
-                         (small.size() > 1 ? " (and " + std::to_string(small.size() - 1) + " more)"
-                                           : std::string()) +
-                         ": ask for more quads (--target-quads, QUADS), remove it" +
-                         (small.size() < n_parts ? ", or --repair to drop such parts" : ""));
-    // Again without them: lambda, the density and the normalisation follow the parts that stay.
-    int n_faces = 0;
-    for (const MeshPart& part : small) n_faces += part.n_faces;
-    PreparedSurface again =
-        prepare_surface(without_parts(soup, clean, small), label, user_edges, o, timer);
-    again.n_input_vertices = s.n_input_vertices;
-    again.clean_report.input_polygons = s.clean_report.input_polygons;
-    again.clean_report.dropped_small_parts += static_cast<std::int64_t>(small.size());
-    again.clean_report.changes.insert(
-        again.clean_report.changes.begin(),
-        "dropped " + std::to_string(small.size()) + " of " + std::to_string(n_parts) +
-            " connected parts too small for the element size (" + std::to_string(n_faces) +
-            " triangles; the first: " + describe(small.front(), n_parts) + ")");
-    return again;
-  }
+  if (std::optional<PreparedSurface> rest =
+          without_small_parts(soup, clean, label, user_edges, o, timer, s))
+    return std::move(*rest);
   start(timer, "short features");
   prune_small_regions(o, fo.user_edges, static_cast<int>(clean.F.rows()), s);
   prune_close_features(o, fo.user_edges, static_cast<int>(clean.F.rows()), s);
