@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "clean_mesh_parts.hpp"
+#include "specquad/core/disjoint_sets.hpp"
 
 namespace specquad::mesh::detail {
 
@@ -48,11 +49,6 @@ int tail(const std::vector<Triangle>& tris, const HalfEdge& e) {
   return tris[e.face][e.slot];
 }
 
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
-
 int corner_of(const std::vector<Triangle>& tris, int face, int vertex) {
   for (int k = 0; k < 3; ++k)
     if (tris[face][k] == vertex) return 3 * face + k;
@@ -65,8 +61,7 @@ ManifoldDefects find_manifold_defects(const std::vector<Triangle>& tris, int n_v
   ManifoldDefects d;
   const std::vector<HalfEdge> h = sorted_half_edges(tris);
   // Corners (3f+k) around a vertex are joined across each manifold interior edge.
-  std::vector<int> parent(3 * tris.size());
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets fans_of(static_cast<int>(3 * tris.size()));
   for_each_edge(h, [&](std::size_t i, std::size_t n) {
     if (n > 2) {
       NonManifoldEdge e{h[i].lo, h[i].hi, {}};
@@ -74,17 +69,13 @@ ManifoldDefects find_manifold_defects(const std::vector<Triangle>& tris, int n_v
       d.edges.push_back(std::move(e));
     } else if (n == 2) {
       const int f = h[i].face, g = h[i + 1].face;
-      for (int v : {h[i].lo, h[i].hi}) {
-        const int a = find_root(parent, corner_of(tris, f, v));
-        const int b = find_root(parent, corner_of(tris, g, v));
-        parent[std::max(a, b)] = std::min(a, b);
-      }
+      for (int v : {h[i].lo, h[i].hi}) fans_of.unite(corner_of(tris, f, v), corner_of(tris, g, v));
     }
   });
   std::vector<std::pair<int, int>> fans;  // (vertex, fan root)
-  fans.reserve(parent.size());
-  for (int c = 0; c < static_cast<int>(parent.size()); ++c)
-    fans.emplace_back(tris[c / 3][c % 3], find_root(parent, c));
+  fans.reserve(3 * tris.size());
+  for (int c = 0; c < static_cast<int>(3 * tris.size()); ++c)
+    fans.emplace_back(tris[c / 3][c % 3], fans_of.find(c));
   std::sort(fans.begin(), fans.end());
   fans.erase(std::unique(fans.begin(), fans.end()), fans.end());
   for (std::size_t i = 0; i < fans.size();) {

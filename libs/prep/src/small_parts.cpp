@@ -3,38 +3,26 @@
 #include <algorithm>
 #include <map>
 #include <numbers>
-#include <numeric>
 #include <utility>
 
 #include <Eigen/Geometry>
 
+#include "specquad/core/disjoint_sets.hpp"
+
 namespace specquad::prep {
-namespace {
-
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
-
-}  // namespace
-
 std::vector<MeshPart> mesh_parts(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                                  const Eigen::VectorXd& r, double lambda) {
   const int nv = static_cast<int>(V.rows());
-  std::vector<int> parent(static_cast<std::size_t>(nv));
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets sets(nv);
   for (Eigen::Index f = 0; f < F.rows(); ++f)
-    for (int k = 1; k < 3; ++k) {
-      const int a = find_root(parent, F(f, 0)), b = find_root(parent, F(f, k));
-      if (a != b) parent[std::max(a, b)] = std::min(a, b);
-    }
+    for (int k = 1; k < 3; ++k) sets.unite(F(f, 0), F(f, k));
   std::vector<int> part_of_root(static_cast<std::size_t>(nv), -1);
   std::vector<MeshPart> parts;
   std::vector<double> weighted;  // integral of r over each part
   std::vector<std::map<std::pair<int, int>, int>> edges;
   double total_area = 0.0;
   for (Eigen::Index f = 0; f < F.rows(); ++f) {
-    const int root = find_root(parent, F(f, 0));
+    const int root = sets.find(F(f, 0));
     if (part_of_root[root] < 0) {
       part_of_root[root] = static_cast<int>(parts.size());
       parts.emplace_back();
@@ -55,7 +43,7 @@ std::vector<MeshPart> mesh_parts(const Eigen::MatrixXd& V, const Eigen::MatrixXi
     }
   }
   for (int v = 0; v < nv; ++v) {
-    const int p = part_of_root[find_root(parent, v)];
+    const int p = part_of_root[sets.find(v)];
     if (p >= 0) parts[p].vertices.push_back(v);
   }
   for (std::size_t p = 0; p < parts.size(); ++p) {

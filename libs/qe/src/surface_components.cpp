@@ -1,19 +1,14 @@
 // The connected pieces of a QE problem, and a problem restricted to one of them.
 
 #include <algorithm>
-#include <numeric>
 #include <string>
 
 #include "qe_detail.hpp"
+#include "specquad/core/disjoint_sets.hpp"
 #include "specquad/core/errors.hpp"
 
 namespace specquad::qe::detail {
 namespace {
-
-int find_root(std::vector<int>& parent, int x) {
-  while (parent[x] != x) x = parent[x] = parent[parent[x]];
-  return x;
-}
 
 /// The rows of `m` whose columns all lie in one piece, renumbered by `local` (-1 off the piece);
 /// throws SolverError naming a row that reaches two pieces.
@@ -40,18 +35,14 @@ SparseMatrix rows_within(const SparseMatrix& m, const std::vector<int>& row_ids,
 
 std::vector<std::vector<int>> connected_pieces(const SparseMatrix& L) {
   const int n = static_cast<int>(L.rows());
-  std::vector<int> parent(static_cast<std::size_t>(n));
-  std::iota(parent.begin(), parent.end(), 0);
+  DisjointSets sets(n);
   for (Eigen::Index r = 0; r < L.outerSize(); ++r)
-    for (SparseMatrix::InnerIterator it(L, r); it; ++it) {
-      const int a = find_root(parent, static_cast<int>(it.row()));
-      const int b = find_root(parent, static_cast<int>(it.col()));
-      if (a != b) parent[std::max(a, b)] = std::min(a, b);  // the root is the smallest vertex
-    }
+    for (SparseMatrix::InnerIterator it(L, r); it; ++it)
+      sets.unite(static_cast<int>(it.row()), static_cast<int>(it.col()));
   std::vector<int> piece_of_root(static_cast<std::size_t>(n), -1);
   std::vector<std::vector<int>> pieces;
   for (int v = 0; v < n; ++v) {
-    const int root = find_root(parent, v);
+    const int root = sets.find(v);
     if (piece_of_root[root] < 0) {
       piece_of_root[root] = static_cast<int>(pieces.size());
       pieces.emplace_back();
