@@ -9,26 +9,12 @@
 
 #include <array>
 #include <map>
-#include <numeric>
 #include <tuple>
+
+#include "specquad/core/disjoint_sets.hpp"
 
 namespace specquad::msc::detail {
 namespace {
-
-struct UnionFind {
-  std::vector<int> parent;
-  explicit UnionFind(int n) : parent(static_cast<std::size_t>(n)) {
-    std::iota(parent.begin(), parent.end(), 0);
-  }
-  int find(int x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(int a, int b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
 
 /// Small triangle (t, slot k, end j): j = 0 at F(t,k), j = 1 at F(t,k+1).
 int small(int t, int k, int j) {
@@ -72,7 +58,7 @@ Cuts arc_cuts(const MeshComplex& c, const DiscreteGradient& g, const MorseSmaleC
 
 /// Connected components of the small triangles; returns a cell id per small triangle.
 std::vector<int> components(const MeshComplex& c, const Cuts& cuts, int& n_cells) {
-  UnionFind uf(6 * c.n_faces());
+  DisjointSets uf(6 * c.n_faces());
   for (int t = 0; t < c.n_faces(); ++t)
     for (int k = 0; k < 3; ++k) {
       const int e = c.topo.FE(t, k);
@@ -85,7 +71,8 @@ std::vector<int> components(const MeshComplex& c, const Cuts& cuts, int& n_cells
       uf.unite(small(t, k, 0), small(u, ku, 1));
       uf.unite(small(t, k, 1), small(u, ku, 0));
     }
-  std::vector<int> id(static_cast<std::size_t>(6 * c.n_faces()), -1), root_id(uf.parent.size(), -1);
+  std::vector<int> id(static_cast<std::size_t>(6 * c.n_faces()), -1),
+      root_id(static_cast<std::size_t>(6 * c.n_faces()), -1);
   n_cells = 0;
   for (int s = 0; s < 6 * c.n_faces(); ++s) {
     const int r = uf.find(s);
