@@ -119,11 +119,11 @@ void prune_small_regions(const PrepOptions& o, const std::vector<std::array<int,
   adopt_pruned(std::move(pruned), report, s.region_report, o, n_input_faces, s);
 }
 
-/// The parts of s too small for its element size (small_parts.hpp).
-std::vector<MeshPart> too_small_parts(const PreparedSurface& s) {
+/// Those of `parts` too small for the element size (small_parts.hpp).
+std::vector<MeshPart> too_small(const std::vector<MeshPart>& parts) {
   std::vector<MeshPart> small;
-  for (MeshPart& part : mesh_parts(s.V, s.F, s.r, s.lambda))
-    if (part.quads < fewest_quads(part)) small.push_back(std::move(part));
+  for (const MeshPart& part : parts)
+    if (part.quads < fewest_quads(part)) small.push_back(part);
   return small;
 }
 
@@ -168,9 +168,10 @@ std::optional<PreparedSurface> without_small_parts(
     const mesh::PolygonSoup& soup, const mesh::CleanMesh& clean, const std::string& label,
     const std::vector<std::array<int, 2>>& user_edges, const PrepOptions& o, PhaseTimer* timer,
     const PreparedSurface& s) {
-  const std::vector<MeshPart> small = too_small_parts(s);
+  const std::vector<MeshPart> parts = mesh_parts(s.V, s.F, s.r, s.lambda);
+  const std::vector<MeshPart> small = too_small(parts);
   if (small.empty()) return std::nullopt;
-  const std::size_t n_parts = mesh_parts(s.V, s.F, s.r, s.lambda).size();
+  const std::size_t n_parts = parts.size();
   if (!o.repair || small.size() == n_parts)
     throw InvalidInput(label + ": " + describe(small.front(), n_parts) +
                        (small.size() > 1 ? " (and " + std::to_string(small.size() - 1) + " more)"
