@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The quad-mesh issue's tables: param-relax and subdivide time per model, and mesh-report's figures
 # for every example with its default parameters (no tuning per run).
-#   bench/run_quad.sh [MODEL...]      (default: square star fandisk block beetle bunny disk rockerarm elephant)
+#   bench/run_quad.sh [MODEL...]      (default: square star fandisk block beetle bunny disk rockerarm elephant plate)
 # Runs make -f Makefile.pipeline MODEL=<m> OUT=bench/out (fresh each time), then also subdivide
 # --levels 1 on the same param state, and prints two Markdown tables for bench/RESULTS.md.
 # Environment: PIPELINE_ARGS (extra make variables, e.g. "DENSITY=curvature:1") and BENCH_OUT
@@ -9,7 +9,7 @@
 #   PIPELINE_ARGS="DENSITY=curvature:1" BENCH_OUT=bench/out-curvature bench/run_quad.sh bunny elephant
 set -euo pipefail
 cd "$(dirname "$0")/.."
-models=("$@"); [ $# -gt 0 ] || models=(square star fandisk block beetle bunny disk rockerarm elephant)
+models=("$@"); [ $# -gt 0 ] || models=(square star fandisk block beetle bunny disk rockerarm elephant plate)
 make -f Makefile.pipeline build >/dev/null
 out="${BENCH_OUT:-bench/out}"
 read -r -a extra <<< "${PIPELINE_ARGS:-}"

@@ -79,9 +79,12 @@ void add_options(CLI::App& app, Paths& p, prep::PrepOptions& o) {
       ->check(cli::at_least(1.0, "quads"));
   app.add_option(
          "--refine", o.refine,
-         "auto: split edges longer than mu*pi/sqrt(-lambda r) (longest-edge bisection); none")
+         "bisect: split edges longer than mu*pi/sqrt(-lambda r) (longest-edge bisection); "
+         "remesh: first remesh isotropically (edges 0.75 of that at the smallest r, curves and "
+         "corners kept), then bisect; auto: remesh if more than 10% of the area is in triangles "
+         "with an angle below 10 degrees (coarse CAD/STL exports), else bisect; none")
       ->capture_default_str()
-      ->check(CLI::IsMember({"auto", "none"}));
+      ->check(CLI::IsMember({"auto", "bisect", "remesh", "none"}));
   app.add_option("--refine-mu", o.refine_mu,
                  "mu of the refinement threshold: the longest edge kept, as a fraction of the "
                  "target quad edge pi/sqrt(-lambda r)")

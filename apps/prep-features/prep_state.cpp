@@ -83,6 +83,9 @@ void fill_metrics(const PreparedSurface& s, Json& m) {
   m["density_max"] = s.r.maxCoeff();
   m["refined_from_vertices"] = s.refined_from_vertices;
   m["refined_from_faces"] = s.refined_from_faces;
+  m["refine_method"] = s.refine_method;
+  m["sliver_area_fraction"] = s.sliver_area_fraction;
+  m["n_remesh_vertices"] = s.n_remesh_vertices;
   m["n_refine_splits"] = s.n_refine_splits;
   m["n_refine_flips"] = s.n_refine_flips;
   m["min_angle_before_deg"] = s.min_angle_before_deg;

@@ -173,7 +173,7 @@ BAD_VALUES = [
     ("prep-features", "--min-region-quads", "-0.5", ["[0, 100] quad areas"]),
     ("prep-features", "--lambda", "2000", ["< 0"]),
     ("prep-features", "--target-quads", "0", [">= 1 quads"]),
-    ("prep-features", "--refine", "maybe", ["{auto,none}"]),
+    ("prep-features", "--refine", "maybe", ["{auto,bisect,remesh,none}"]),
     ("prep-features", "--refine-mu", "0", ["(0, 10]"]),
     ("prep-features", "--refine-mu", "10.5", ["(0, 10]"]),
     ("prep-features", "--max-vertices", "2", [">= 3 vertices"]),

@@ -632,3 +632,28 @@ def case_disjoint_pieces_each_get_their_own_qe():
     expect(left > 0 and right >= left, f"cube and sphere: {left} quads on the cube, {right} on "
            "the sphere (the sphere has the larger area)")
     expect(r["feature_alignment_fraction"] > 0.99, "cube and sphere: the cube's edges followed")
+
+
+def case_sliver_plate_is_remeshed():
+    """examples/plate (scripts/make_plate.py), a coarse CAD export of long slivers, is remeshed
+    before the QE. On the bisected slivers (--refine bisect) the QE's amplitude gathered at a few
+    corners and its critical points elsewhere followed noise: 1012 quads for 600 asked, 170
+    singularities, min SJ 0.41. Remeshed: 562, 43, 0.67 (the same plate meshed well by gmsh:
+    582, 39, 0.70)."""
+    out, r = pieces_chain("sliver_plate", harness.example("plate"), *example_args("plate"))
+    prep = metrics(out / "prep")
+    print(f"sliver plate: {prep['sliver_area_fraction']:.3f} of the area in slivers, "
+          f"{prep['refine_method']} to {prep['n_vertices']} vertices (min angle "
+          f"{prep['min_angle_before_deg']:.1f} -> {prep['min_angle_deg']:.1f} degrees); "
+          f"{r['n_quads']} quads, {r['n_singularities']} singularities, min SJ "
+          f"{r['min_scaled_jacobian']:.3f}, Hausdorff {100 * r['hausdorff_fraction_of_diagonal']:.2f}%")
+    expect(prep["sliver_area_fraction"] > 0.2, "sliver plate: slivers measured")
+    expect_equal(prep["refine_method"], "remeshing and bisection", "sliver plate: refine method")
+    expect(prep["min_angle_deg"] > 20, f"sliver plate: min angle {prep['min_angle_deg']}")
+    expect_equal((prep["n_feature_curves"], prep["n_corners"]), (14, 8),
+                 "sliver plate: curves (12 edges, 2 hole rims) and corners")
+    expect(r["pure_quad"] and r["n_inverted_quads"] == 0, "sliver plate: pure quad, none inverted")
+    expect(450 <= r["n_quads"] <= 750, f"sliver plate: {r['n_quads']} quads for 600")
+    expect(r["n_singularities"] <= 70, f"sliver plate: {r['n_singularities']} singularities")
+    expect(r["min_scaled_jacobian"] > 0.5, f"sliver plate: min SJ {r['min_scaled_jacobian']}")
+    expect(r["hausdorff_fraction_of_diagonal"] < 0.006, "sliver plate: Hausdorff distance")

@@ -9,6 +9,7 @@
 
 #include "specquad/core/errors.hpp"
 #include "specquad/core/log.hpp"
+#include "specquad/features/isotropic_remesh.hpp"
 #include "specquad/mesh/edge_topology.hpp"
 #include "specquad/prep/small_parts.hpp"
 
@@ -202,14 +203,34 @@ void thin_corners(const PrepOptions& o, PreparedSurface& s) {
       features::thin_corners(s.V, s.F, s.features, window, o.corner_angle, &s.corner_report);
 }
 
-void refine(const PrepOptions& o, PreparedSurface& s) {
-  s.refined_from_vertices = static_cast<int>(s.V.rows());
-  s.refined_from_faces = static_cast<int>(s.F.rows());
-  s.min_angle_before_deg = mesh::min_triangle_angle_deg(s.V, s.F);
-  if (o.refine == "none") {
-    s.min_angle_deg = s.min_angle_before_deg;
-    return;
-  }
+/// Whether --refine asks for isotropic remeshing before the bisection.
+bool wants_remeshing(const PrepOptions& o, const PreparedSurface& s) {
+  if (o.refine == "remesh") return true;
+  return o.refine == "auto" && s.sliver_area_fraction > kSliverAreaFraction;
+}
+
+/// Remeshes s isotropically (isotropic_remesh.hpp) at kRemeshEdgeFraction of the bisection
+/// threshold at the smallest density, keeping its curves and corners.
+void remesh(const PrepOptions& o, PreparedSurface& s) {
+  features::RemeshOptions ro;
+  ro.target_edge_length =
+      kRemeshEdgeFraction * features::max_edge_length(s.lambda, s.r.minCoeff(), o.refine_mu);
+  ro.max_vertices = o.max_vertices;
+  features::RemeshResult rr = features::remesh_isotropic(s.V, s.F, s.r, s.features, ro);
+  Eigen::VectorXi input_vertex(rr.old_vertex.size());
+  for (Eigen::Index v = 0; v < input_vertex.size(); ++v)
+    input_vertex(v) = rr.old_vertex(v) >= 0 ? s.input_vertex(rr.old_vertex(v)) : -1;
+  s.V = std::move(rr.V);
+  s.F = std::move(rr.F);
+  s.r = std::move(rr.r);
+  s.input_vertex = std::move(input_vertex);
+  s.features = features::build_feature_graph(s.V, s.F, rr.curve_edges, rr.edge_kind, rr.corners,
+                                             features::kNoAngleCorners);
+  s.n_remesh_vertices = static_cast<int>(s.V.rows());
+}
+
+/// Bisects edges longer than the threshold (refine.hpp).
+void bisect(const PrepOptions& o, PreparedSurface& s) {
   features::RefineOptions ro;
   ro.mu = o.refine_mu;
   ro.max_vertices = o.max_vertices;
@@ -217,10 +238,7 @@ void refine(const PrepOptions& o, PreparedSurface& s) {
       features::refine_for_wavelength(s.V, s.F, s.r, s.features, s.lambda, ro);
   s.n_refine_splits = rr.n_splits;
   s.n_refine_flips = rr.n_flips;
-  if (rr.n_splits == 0) {
-    s.min_angle_deg = s.min_angle_before_deg;
-    return;
-  }
+  if (rr.n_splits == 0) return;
   const Eigen::Index n_old = s.V.rows();
   s.V = std::move(rr.V);
   s.F = std::move(rr.F);
@@ -233,6 +251,19 @@ void refine(const PrepOptions& o, PreparedSurface& s) {
   const features::FeatureGraph old = std::move(s.features);
   s.features = features::build_feature_graph(s.V, s.F, rr.curve_edges, rr.edge_kind, old.corners,
                                              features::kNoAngleCorners);
+}
+
+void refine(const PrepOptions& o, PreparedSurface& s) {
+  s.refined_from_vertices = static_cast<int>(s.V.rows());
+  s.refined_from_faces = static_cast<int>(s.F.rows());
+  s.min_angle_before_deg = mesh::min_triangle_angle_deg(s.V, s.F);
+  s.sliver_area_fraction = features::sliver_area_fraction(s.V, s.F, kSliverAngleDeg);
+  if (o.refine != "none") {
+    const bool remeshed = wants_remeshing(o, s);
+    if (remeshed) remesh(o, s);
+    bisect(o, s);
+    s.refine_method = remeshed ? "remeshing and bisection" : "bisection";
+  }
   s.min_angle_deg = mesh::min_triangle_angle_deg(s.V, s.F);
 }
 
@@ -266,8 +297,8 @@ void validate(const PrepOptions& o) {
   if (!(o.corner_window >= 0.0 && o.corner_window <= 10.0))
     throw InvalidInput("--corner-window " + number(o.corner_window) +
                        ": must be in [0, 10] quad edges (0 keeps every angle corner)");
-  if (o.refine != "auto" && o.refine != "none")
-    throw InvalidInput("--refine '" + o.refine + "': must be auto or none");
+  if (o.refine != "auto" && o.refine != "bisect" && o.refine != "remesh" && o.refine != "none")
+    throw InvalidInput("--refine '" + o.refine + "': must be auto, bisect, remesh or none");
   if (!(o.refine_mu > 0.0 && o.refine_mu <= 10.0))
     throw InvalidInput("--refine-mu " + number(o.refine_mu) + ": must be in (0, 10]");
   if (o.max_vertices < 3) throw InvalidInput("--max-vertices must be at least 3");

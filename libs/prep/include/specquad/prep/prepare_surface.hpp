@@ -31,18 +31,29 @@ struct PrepOptions {
   double min_fragment_length = 0.05;  ///< --min-fragment-length, normalised units
   double min_feature_quads = 1.0;     ///< --min-feature-quads, local quad edges; 0 keeps all
   double corner_window = 0.5;  ///< --corner-window, local quad edges; 0 keeps every angle corner
-  double min_feature_separation = 0.05;   ///< --min-feature-separation, local quad edges; 0 off
-  double min_region_quads = 0.5;          ///< --min-region-quads, local quad areas; 0 off
-  std::string density = "uniform";        ///< --density spec (features::parse_density_spec)
-  std::optional<double> lambda;           ///< --lambda, negative
-  std::optional<double> target_quads;     ///< --target-quads, positive
-  std::string refine = "auto";            ///< --refine auto|none
+  double min_feature_separation = 0.05;  ///< --min-feature-separation, local quad edges; 0 off
+  double min_region_quads = 0.5;         ///< --min-region-quads, local quad areas; 0 off
+  std::string density = "uniform";       ///< --density spec (features::parse_density_spec)
+  std::optional<double> lambda;          ///< --lambda, negative
+  std::optional<double> target_quads;    ///< --target-quads, positive
+  /// --refine: auto (remesh first if more than kSliverAreaFraction of the area is in
+  /// triangles with an angle below kSliverAngleDeg, then bisect), bisect, remesh (always
+  /// remesh first) or none
+  std::string refine = "auto";
   double refine_mu = 0.25;                ///< --refine-mu
   std::int64_t max_vertices = 4'000'000;  ///< --max-vertices, refinement limit
 };
 
+/// --refine auto remeshes a mesh with more than this fraction of its area in triangles with an
+/// angle below kSliverAngleDeg degrees (docs/DESIGN.md "Remeshing slivers").
+inline constexpr double kSliverAreaFraction = 0.10;
+inline constexpr double kSliverAngleDeg = 10.0;
+/// The remeshing's target edge, as a fraction of the bisection threshold at the smallest density
+/// (isotropic remeshing leaves edges between 0.8 and 4/3 of its target).
+inline constexpr double kRemeshEdgeFraction = 0.75;
+
 /// Checks ranges and combinations (lambda < 0, target_quads > 0, not both, angles in [0,180),
-/// mu in (0, 10], refine in {auto, none}); throws InvalidInput naming the option.
+/// mu in (0, 10], refine in {auto, bisect, remesh, none}); throws InvalidInput naming the option.
 void validate(const PrepOptions& options);
 
 /// The default quad count when neither lambda nor target_quads is given: n_faces / 25 rounded,
@@ -71,6 +82,9 @@ struct PreparedSurface {
   int n_input_vertices = 0;                      ///< vertices in the input file
   int refined_from_vertices = 0;                 ///< #V before refinement (after cleaning)
   int refined_from_faces = 0;
+  std::string refine_method = "none";  ///< "bisection", "remeshing and bisection" or "none"
+  double sliver_area_fraction = 0.0;   ///< area fraction in slivers before refinement
+  int n_remesh_vertices = 0;           ///< #V after remeshing, before bisection (0: no remeshing)
   std::int64_t n_refine_splits = 0;
   std::int64_t n_refine_flips = 0;  ///< edges flipped after bisection (flat regions made Delaunay)
   double min_angle_before_deg = 0.0;  ///< smallest triangle angle before refinement
