@@ -220,6 +220,12 @@ RelaxedParameterisation relax_parameterisation(const LayoutContext& ctx, const R
   const double tolerance = 0.05 * mean_arc_chord(ctx);
   for (Eigen::Index n = 0; n < n_nodes; ++n) {
     ParamLocator::Hit h = relaxed_node(locator, ctx, static_cast<int>(n), tolerance);
+    // A corner is a fixed point of the relaxation, but where the relaxed map folds near it the
+    // square's corner can be located elsewhere on the boundary: a corner stays where it is.
+    const bool corner = ctx.node_type(n) == 0 && ctx.corner[ctx.node_cell(n)];
+    if (corner && h.triangle >= 0 &&
+        (locator.position(h) - ctx.node_position.row(n).transpose()).norm() > 1e-12)
+      h = ParamLocator::Hit{};
     if (h.triangle < 0) {
       h = at_point(ctx, ctx.layout.node_point[n]);
       ++out.n_nodes_kept;
