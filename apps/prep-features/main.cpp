@@ -73,9 +73,11 @@ void add_options(CLI::App& app, Paths& p, prep::PrepOptions& o) {
                  "Wave number lambda (negative, on the normalised surface); quad edge ~ "
                  "pi/sqrt(-lambda r) normalised units. Default: from --target-quads")
       ->check(cli::negative());
-  app.add_option("--target-quads", o.target_quads,
-                 "Target quad count N instead of --lambda: lambda = -N pi^2 / integral(r dA). "
-                 "Default when neither is given: input faces / 25, clamped to [50, 50000]")
+  app.add_option(
+         "--target-quads", o.target_quads,
+         "Target quad count N instead of --lambda: lambda = -N pi^2 / integral(r dA). "
+         "Default when neither is given: input faces / 25 or, if more, quad edges of 1/20 of "
+         "the bounding-box diagonal; clamped to [50, 50000]")
       ->check(cli::at_least(1.0, "quads"));
   app.add_option(
          "--refine", o.refine,

@@ -657,3 +657,45 @@ def case_sliver_plate_is_remeshed():
     expect(r["n_singularities"] <= 70, f"sliver plate: {r['n_singularities']} singularities")
     expect(r["min_scaled_jacobian"] > 0.5, f"sliver plate: min SJ {r['min_scaled_jacobian']}")
     expect(r["hausdorff_fraction_of_diagonal"] < 0.006, "sliver plate: Hausdorff distance")
+
+
+def case_coarse_cube_gets_a_grid_by_default():
+    """A cube of 12 triangles without --target-quads: the default is no longer only input
+    faces / 25 (clamped to 50, which gave 72 quads and 24 irregular vertices: the QE between two
+    of the cube's modes) but at least quad edges of 1/20 of the diagonal (800 quads asked); the
+    cube then gets six 12 x 12 grids, its corners the only irregular vertices."""
+    V, F = unit_cube(1)
+    mesh = harness.OUT / "cube12.off"
+    write_pieces(mesh, [(V, F, (0, 0, 0))])
+    out, r = pieces_chain("cube12", mesh)
+    prep = metrics(out / "prep")
+    expect_equal(prep["lambda_source"], "default", "cube: lambda source")
+    expect_equal(prep["target_quads"], 800, "cube: default target quads")
+    expect_equal(r["n_quads"], 6 * 12 * 12, "cube: quads")
+    expect_equal(r["n_singularities"], 0, "cube: singularities (corners excluded)")
+    expect_equal(r["valence_histogram"][3], 8, "cube: valence-3 vertices (its corners)")
+    expect(r["min_scaled_jacobian"] > 0.9, f"cube: min SJ {r['min_scaled_jacobian']}")
+    expect(r["feature_alignment_fraction"] > 0.999, "cube: edges followed")
+
+
+def case_strip_keeps_its_corners():
+    """A 20 x 1 strip: param-relax moved a corner node along the boundary (to 1/3 of the short
+    side) where the relaxed map folds near it; a corner now stays where it is."""
+    nx, ny = 200, 10
+    V = [(20 * i / nx, j / ny, 0.0) for i in range(nx + 1) for j in range(ny + 1)]
+    F = []
+    for i in range(nx):
+        for j in range(ny):
+            a, b = i * (ny + 1) + j, (i + 1) * (ny + 1) + j
+            F += [(a, b, b + 1), (a, b + 1, a + 1)]
+    mesh = harness.OUT / "strip.off"
+    write_pieces(mesh, [(V, F, (0, 0, 0))])
+    out, r = pieces_chain("strip", mesh)
+    expect(r["pure_quad"] and r["n_inverted_quads"] == 0, "strip: pure quad, none inverted")
+    expect(r["hausdorff_fraction_of_diagonal"] < 1e-9,
+           f"strip: Hausdorff {r['hausdorff_fraction_of_diagonal']} (a corner cut off)")
+    expect(r["feature_alignment_fraction"] > 0.999, "strip: boundary followed")
+    _, _, qv = load_npy(out / "quad" / "V.npy")
+    points = {(round(qv[k], 9), round(qv[k + 1], 9)) for k in range(0, len(qv), 3)}
+    for corner in ((0, 0), (20, 0), (0, 1), (20, 1)):
+        expect(corner in points, f"strip: corner {corner} is not a quad vertex")

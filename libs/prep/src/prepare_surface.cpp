@@ -41,6 +41,14 @@ std::vector<std::array<int, 2>> map_user_edges(const std::vector<std::array<int,
   return out;
 }
 
+double mesh_area(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
+  return mesh::face_areas(V, F).sum();
+}
+
+double bounding_box_diagonal(const Eigen::MatrixXd& V) {
+  return V.rows() ? (V.colwise().maxCoeff() - V.colwise().minCoeff()).norm() : 0.0;
+}
+
 /// lambda from the options, or from a target quad count (given or default).
 void choose_lambda(const PrepOptions& o, int n_input_faces, PreparedSurface& s) {
   s.density_integral = features::density_integral(s.V, s.F, s.r);
@@ -50,7 +58,9 @@ void choose_lambda(const PrepOptions& o, int n_input_faces, PreparedSurface& s) 
     s.target_quads = -s.lambda * s.density_integral / (std::numbers::pi * std::numbers::pi);
     return;
   }
-  s.target_quads = o.target_quads ? *o.target_quads : default_target_quads(n_input_faces);
+  s.target_quads = o.target_quads ? *o.target_quads
+                                  : default_target_quads(n_input_faces, mesh_area(s.V, s.F),
+                                                         bounding_box_diagonal(s.V));
   s.lambda_source = o.target_quads ? "target-quads" : "default";
   s.lambda = features::lambda_for_target_quads(s.target_quads, s.V, s.F, s.r);
 }
@@ -305,8 +315,11 @@ void validate(const PrepOptions& o) {
   features::parse_density_spec(o.density);  // throws on a bad spec
 }
 
-double default_target_quads(int n_input_faces) {
-  return std::clamp(std::round(n_input_faces / 25.0), 50.0, 50000.0);
+double default_target_quads(int n_input_faces, double area, double diagonal) {
+  const double by_faces = n_input_faces / 25.0;
+  const double edge = diagonal / kDefaultDiagonalQuadEdges;
+  const double by_size = edge > 0.0 ? area / (edge * edge) : 0.0;
+  return std::clamp(std::round(std::max(by_faces, by_size)), 50.0, 50000.0);
 }
 
 PreparedSurface prepare_surface(const mesh::PolygonSoup& soup, const std::string& label,

@@ -56,9 +56,16 @@ inline constexpr double kRemeshEdgeFraction = 0.75;
 /// mu in (0, 10], refine in {auto, bisect, remesh, none}); throws InvalidInput naming the option.
 void validate(const PrepOptions& options);
 
-/// The default quad count when neither lambda nor target_quads is given: n_faces / 25 rounded,
-/// clamped to [50, 50000] (about four input edges per quad edge, so little refinement).
-double default_target_quads(int n_input_faces);
+/// The default quad edge, as a fraction of the bounding-box diagonal: 1/30 (the examples' chosen
+/// counts: fandisk, block, rockerarm and star have quad edges of D/29-D/31).
+inline constexpr double kDefaultDiagonalQuadEdges = 20.0;
+
+/// The default quad count when neither lambda nor target_quads is given: the larger of
+/// n_faces / 25 (about four input edges per quad edge, so a fine input keeps its detail) and
+/// the count with quad edges of diagonal / kDefaultDiagonalQuadEdges (area / edge^2, so a
+/// coarse export of a part gets the mesh its shape needs), rounded and clamped to [50, 50000].
+/// area and diagonal in the same units (the normalised ones).
+double default_target_quads(int n_input_faces, double area, double diagonal);
 
 /// Everything prep-features writes.
 struct PreparedSurface {
