@@ -162,20 +162,26 @@ void check_manifold(const Triangles& faces, int n, const std::string& label) {
   }
 }
 
+TopologyError not_orientable(const Triangles& faces, const detail::Orientation& o,
+                             const std::string& label) {
+  return TopologyError(label + ": the surface is not orientable (like a Moebius strip): the " +
+                       "faces connected to face " + str(faces.source[o.stuck_face]) +
+                       " admit no consistent orientation");
+}
+
 void orient(Triangles& faces, bool repair, const std::string& label, CleanMeshReport& report) {
   if (!repair) {
-    if (const auto c = detail::find_orientation_conflict(faces.tri))
-      throw TopologyError(label + ": inconsistent orientation: faces " +
-                          str(faces.source[c->face_a]) + " and " + str(faces.source[c->face_b]) +
-                          " both traverse the edge from vertex " + str(c->from) + " to vertex " +
-                          str(c->to) + " in the same direction (repair reorients)");
-    return;
+    const auto c = detail::find_orientation_conflict(faces.tri);
+    if (!c) return;
+    const detail::Orientation o = detail::orient_consistently(faces.tri);
+    if (!o.orientable) throw not_orientable(faces, o, label);  // --repair cannot help
+    throw TopologyError(label + ": inconsistent orientation: faces " +
+                        str(faces.source[c->face_a]) + " and " + str(faces.source[c->face_b]) +
+                        " both traverse the edge from vertex " + str(c->from) + " to vertex " +
+                        str(c->to) + " in the same direction (repair reorients)");
   }
   const detail::Orientation o = detail::orient_consistently(faces.tri);
-  if (!o.orientable)
-    throw TopologyError(label + ": the surface is not orientable (like a Moebius strip): the " +
-                        "faces connected to face " + str(faces.source[o.stuck_face]) +
-                        " admit no consistent orientation");
+  if (!o.orientable) throw not_orientable(faces, o, label);
   for (std::size_t f = 0; f < faces.tri.size(); ++f)
     if (o.flip[f]) std::swap(faces.tri[f][1], faces.tri[f][2]);
   report.flipped_faces = o.flipped;
