@@ -58,7 +58,7 @@ void run(const Paths& p, const msc::MscOptions& o, double amplitude_floor,
                                        {"local_persistence", o.local_persistence},
                                        {"amplitude_floor", amplitude_floor}});
   state.add_input_state("qe", qe);
-  msc::write_msc_state(in, complex, state);
+  msc::write_msc_state(in, complex, prep->metrics().value("target_quads", 0.0), state);
   state.metrics()["amplitude_rings"] = rings;
   state.metrics()["amplitude_min"] = amplitude.minCoeff();
   state.timer().stop();

@@ -1,5 +1,9 @@
 #include "msc_state.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <string>
+
 namespace specquad::msc {
 namespace {
 
@@ -103,6 +107,28 @@ void fill_metrics(const MscMetrics& m, const MorseSmaleComplex& msc, store::Json
   j["warnings"] = msc.warnings;
 }
 
+/// Warns (in j["warnings"]) of a layout that cannot give the mesh lambda asks for: fewer than
+/// kFewestCellsFraction of `target_quads` cells (0: not known), or a node with more than
+/// kMostArcs arcs. Both happen where the QE is nearly a one-dimensional wave, as on a surface of
+/// revolution: its crests are rings rather than points, and persistence cancels the critical
+/// points along them (an open cylinder at 419 quads asked: 14 cells; at 400: a node of 162 arcs).
+void warn_degenerate_layout(const MscMetrics& m, double target_quads, store::Json& j) {
+  constexpr double kFewestCellsFraction = 0.25;
+  constexpr int kMostArcs = 12;
+  const std::string advice =
+      ": the QE is nearly a one-dimensional wave (a surface of revolution?), whose crests are "
+      "rings rather than points; ask for a few percent more or fewer quads (QUADS) or give "
+      "feature curves across the rings";
+  if (target_quads > 0 && m.n_cells < kFewestCellsFraction * target_quads)
+    j["warnings"].push_back("the layout has " + std::to_string(m.n_cells) +
+                            " cells where lambda asks for about " +
+                            std::to_string(std::llround(target_quads)) + advice);
+  const auto most = std::max_element(m.valence.begin(), m.valence.end());
+  if (most != m.valence.end() && *most > kMostArcs)
+    j["warnings"].push_back("node " + std::to_string(most - m.valence.begin()) + " has " +
+                            std::to_string(*most) + " arcs (a regular node has 4)" + advice);
+}
+
 }  // namespace
 
 MscInput read_msc_input(const store::StateReader& qe, const store::StateReader& prep) {
@@ -118,7 +144,8 @@ MscInput read_msc_input(const store::StateReader& qe, const store::StateReader& 
   return in;
 }
 
-void write_msc_state(const MscInput& in, const MorseSmaleComplex& msc, store::StateWriter& state) {
+void write_msc_state(const MscInput& in, const MorseSmaleComplex& msc, double target_quads,
+                     store::StateWriter& state) {
   const MscMetrics m = msc_metrics(in.complex, in.V, msc);
   write_nodes(in, msc, m, state);
   write_arcs(in, msc, state);
@@ -131,6 +158,7 @@ void write_msc_state(const MscInput& in, const MorseSmaleComplex& msc, store::St
   state.write_array("sector_cell", store::vector_to_npy(sector));
   state.write_array("f", store::matrix_to_npy<double>(in.f));
   fill_metrics(m, msc, state.metrics());
+  warn_degenerate_layout(m, target_quads, state.metrics());
   state.metrics()["n_free_curve_ends"] = in.complex.n_free_curve_ends;
 }
 

@@ -16,7 +16,9 @@ struct MscInput {
 /// f from `qe` (a solve-qe or enhance-vibration state) and the mesh from its prep state.
 MscInput read_msc_input(const store::StateReader& qe, const store::StateReader& prep);
 
-/// Writes nodes, arcs, cells, labels, f and layout.obj, and the metrics.
-void write_msc_state(const MscInput& in, const MorseSmaleComplex& msc, store::StateWriter& state);
+/// Writes nodes, arcs, cells, labels, f and layout.obj, and the metrics; warns of a degenerate
+/// layout (far fewer cells than `target_quads`, prep's; 0 if unknown, or a node of many arcs).
+void write_msc_state(const MscInput& in, const MorseSmaleComplex& msc, double target_quads,
+                     store::StateWriter& state);
 
 }  // namespace specquad::msc

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -25,6 +26,10 @@ constexpr int kSmoothSweeps = 4;
 constexpr double kSoftMinimumSharpness = 60.0;
 /// optimise_patch gives up after this many trial positions per patch.
 constexpr int kPatchEvaluations = 20000;
+/// And patches_below after this many quad evaluations in all (about a second): a layout whose
+/// QE has gone wrong (a nearly one-dimensional wave on a cylinder) has hundreds of poor quads
+/// around nodes of high valence, and patched them for minutes. The examples use under 0.2M.
+constexpr std::int64_t kPatchQuadEvaluations = 20'000'000;
 /// No move leaves a vertex's edge shorter than this fraction of the mean of its edges before
 /// (shortest_edge_allowed).
 constexpr double kShortestEdge = 0.05;
@@ -289,7 +294,7 @@ std::vector<double> patch_quality(const quadmesh::QuadMesh& m, const Patch& p) {
 /// raises the worst quad's neighbours pave the way. The result is kept only if the patch's worst
 /// quad is better and no more of its quads are inverted; returns whether it was.
 bool optimise_patch(const ProjectionTarget& target, quadmesh::QuadMesh& m, const Incidence& inc,
-                    const std::vector<char>& fixed, int q0) {
+                    const std::vector<char>& fixed, int q0, std::int64_t& budget) {
   const Patch p = patch_around(m, inc, fixed, q0);
   if (p.vertices.empty()) return false;
   std::vector<Eigen::Vector3d> start;
@@ -304,7 +309,8 @@ bool optimise_patch(const ProjectionTarget& target, quadmesh::QuadMesh& m, const
   h /= static_cast<double>(p.vertices.size());
   double value = soft_minimum(before);
   int evaluations = 0;
-  for (double r = 0.5; r >= 1.0 / 64.0 && evaluations < kPatchEvaluations;) {
+  const auto patch_size = static_cast<std::int64_t>(p.quads.size());
+  for (double r = 0.5; r >= 1.0 / 64.0 && evaluations < kPatchEvaluations && budget > 0;) {
     bool improved = false;
     for (std::size_t i = 0; i < p.vertices.size(); ++i) {
       const int v = p.vertices[i];
@@ -316,6 +322,7 @@ bool optimise_patch(const ProjectionTarget& target, quadmesh::QuadMesh& m, const
         m.V.row(v) =
             project(target, m, v, old + r * h * (std::cos(a) * t1 + std::sin(a) * t2)).transpose();
         if (shortest_edge_length(m, inc, v) < edge_allowed[i]) continue;
+        budget -= patch_size;
         const double x = soft_minimum(patch_quality(m, p));
         if (x > value + 1e-12) value = x, best = m.V.row(v).transpose();
       }
@@ -336,7 +343,7 @@ bool optimise_patch(const ProjectionTarget& target, quadmesh::QuadMesh& m, const
 }
 
 /// optimise_patch around every quad below `threshold`, worst first (a quad that an earlier patch
-/// lifted is skipped); returns the patches kept.
+/// lifted is skipped), until kPatchQuadEvaluations are spent; returns the patches kept.
 int patches_below(const ProjectionTarget& target, quadmesh::QuadMesh& m, const Incidence& inc,
                   const std::vector<char>& fixed, double threshold) {
   std::vector<std::pair<double, int>> poor;
@@ -346,8 +353,11 @@ int patches_below(const ProjectionTarget& target, quadmesh::QuadMesh& m, const I
   }
   std::sort(poor.begin(), poor.end());
   int kept = 0;
-  for (const auto& [s, q] : poor)
-    if (scaled_jacobian(m, q) < threshold) kept += optimise_patch(target, m, inc, fixed, q);
+  std::int64_t budget = kPatchQuadEvaluations;
+  for (const auto& [s, q] : poor) {
+    if (budget <= 0) break;
+    if (scaled_jacobian(m, q) < threshold) kept += optimise_patch(target, m, inc, fixed, q, budget);
+  }
   return kept;
 }
 
