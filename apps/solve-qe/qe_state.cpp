@@ -74,7 +74,10 @@ void write_qe_state(const QeResult& r, const QeProblem& p, const store::StateRea
   m["iterations"] = r.iterations;
   m["n_components"] = r.n_components;
   m["n_eigen_components"] = r.n_eigen_components;
-  if (r.n_eigen_components > 0) m["eigenvalue"] = r.eigenvalue;
+  if (r.n_eigen_components > 0) {
+    m["eigenvalue"] = r.eigenvalue;
+    m["eigen_cluster_size"] = r.n_cluster;
+  }
   if (r.mode == Mode::Constrained && r.solver == Solver::AugmentedCholmod) {
     m["penalty"] = r.penalty;
     m["n_deflated"] = r.n_deflated;

@@ -699,3 +699,37 @@ def case_strip_keeps_its_corners():
     points = {(round(qv[k], 9), round(qv[k + 1], 9)) for k in range(0, len(qv), 3)}
     for corner in ((0, 0), (20, 0), (0, 1), (20, 1)):
         expect(corner in points, f"strip: corner {corner} is not a quad vertex")
+
+
+def shapes_module():
+    """scripts/make_shapes.py as a module (the robustness shapes)."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("make_shapes",
+                                                  harness.SOURCE / "scripts" / "make_shapes.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def case_repeated_eigenvalues_give_a_generic_qe():
+    """Closed surfaces without features take the eigen mode; on a UV sphere the eigenvalue
+    nearest lambda is a (split) multiplet and Lanczos's first vector was the zonal harmonic,
+    whose crests are rings: one cell, refused by param-relax. A combination of the multiplet's
+    vectors has isolated crests. On a torus the cos/sin pair is combined (a rotation of one)."""
+    shapes = shapes_module()
+    for name, bounds in (("uvsphere", (200, 600, 40, 0.5)), ("torus", (250, 450, 4, 0.7))):
+        V, F = shapes.SHAPES[name]()
+        mesh = harness.OUT / f"{name}.off"
+        write_pieces(mesh, [(V, F, (0, 0, 0))])
+        out, r = pieces_chain(name, mesh)
+        qe = metrics(out / "qe")
+        print(f"{name}: eigenvalue {qe['eigenvalue']:.1f}, cluster {qe['eigen_cluster_size']}, "
+              f"{r['n_quads']} quads, {r['n_singularities']} singularities, min SJ "
+              f"{r['min_scaled_jacobian']:.3f}")
+        lo, hi, most_singular, min_sj = bounds
+        expect_equal(qe["mode"], "eigen", f"{name}: mode")
+        expect(qe["eigen_cluster_size"] >= 2, f"{name}: a cluster of eigenvalues")
+        expect(r["pure_quad"] and r["n_inverted_quads"] == 0, f"{name}: pure quad, none inverted")
+        expect(lo <= r["n_quads"] <= hi, f"{name}: {r['n_quads']} quads")
+        expect(r["n_singularities"] <= most_singular, f"{name}: {r['n_singularities']} singularities")
+        expect(r["min_scaled_jacobian"] > min_sj, f"{name}: min SJ {r['min_scaled_jacobian']}")

@@ -8,9 +8,11 @@
 
 #include <Spectra/SymGEigsShiftSolver.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "qe_detail.hpp"
 #include "specquad/core/errors.hpp"
@@ -23,6 +25,9 @@ constexpr Eigen::Index kWantedEigenpairs = 4;
 constexpr Eigen::Index kLanczosVectors = 24;
 constexpr double kEigenTolerance = 1e-12;
 constexpr int kMaxRestarts = 1000;
+/// Eigenvalues within this fraction of the nearest one form its cluster: a repeated eigenvalue
+/// split by the mesh (a sphere's 2l + 1, a surface of revolution's cos/sin pairs).
+constexpr double kClusterTolerance = 0.005;
 /// Relative move of the shift after a zero pivot.
 constexpr double kShiftNudge = 1e-7;
 
@@ -139,6 +144,30 @@ Eigen::VectorXd normalised(Eigen::VectorXd f, const Eigen::VectorXd& mass) {
   return f;
 }
 
+/// The eigenvector `nearest` or, if other computed eigenvalues lie within kClusterTolerance of
+/// its own, a fixed combination of the cluster's eigenvectors (each normalised first, weights
+/// 1, 1/2, 1/3, ... by distance from the nearest, then normalised). Within a repeated
+/// eigenvalue the one vector Lanczos returns is the mesh's choice, often the most symmetric
+/// (on a UV sphere the zonal harmonic, whose crests are rings: a layout of one cell); a
+/// combination has isolated critical points. `n_cluster` gets the cluster's size.
+Eigen::VectorXd cluster_combination(const Eigen::VectorXd& values, const Eigen::MatrixXd& vectors,
+                                    Eigen::Index nearest, const Eigen::VectorXd& mass,
+                                    int* n_cluster) {
+  std::vector<Eigen::Index> cluster;
+  for (Eigen::Index k = 0; k < values.size(); ++k)
+    if (std::abs(values[k] - values[nearest]) <= kClusterTolerance * std::abs(values[nearest]))
+      cluster.push_back(k);
+  std::stable_sort(cluster.begin(), cluster.end(), [&](Eigen::Index a, Eigen::Index b) {
+    return std::abs(values[a] - values[nearest]) < std::abs(values[b] - values[nearest]);
+  });
+  *n_cluster = static_cast<int>(cluster.size());
+  if (cluster.size() == 1) return normalised(vectors.col(nearest), mass);
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(vectors.rows());
+  for (std::size_t i = 0; i < cluster.size(); ++i)
+    f += normalised(vectors.col(cluster[i]), mass) / static_cast<double>(i + 1);
+  return normalised(f, mass);
+}
+
 }  // namespace
 
 QeResult solve_eigen_mode(const QeProblem& problem, const FactorisationHook& hook,
@@ -172,7 +201,7 @@ QeResult solve_eigen_mode(const QeProblem& problem, const FactorisationHook& hoo
       nearest = k;
 
   result.eigenvalue = -values[nearest];
-  result.f = normalised(vectors.col(nearest), problem.mass);
+  result.f = cluster_combination(values, vectors, nearest, problem.mass, &result.n_cluster);
   result.factor_seconds = op.factor_seconds();
   result.solve_seconds = seconds_since(start) - op.factor_seconds();
   result.factor_nnz = op.factor().factor_nnz();

@@ -212,7 +212,10 @@ void add_piece(const QeResult& r, const std::vector<int>& vertices, bool first, 
       std::max(total.constraint_residual_max, r.constraint_residual_max);
   total.rcond = first ? r.rcond : std::min(total.rcond, r.rcond);
   if (first) total.ordering = r.ordering;
-  if (r.mode == Mode::Eigen && total.n_eigen_components++ == 0) total.eigenvalue = r.eigenvalue;
+  if (r.mode == Mode::Eigen && total.n_eigen_components++ == 0) {
+    total.eigenvalue = r.eigenvalue;
+    total.n_cluster = r.n_cluster;
+  }
   if (r.mode == Mode::Constrained && total.mode != Mode::Constrained) {
     total.mode = Mode::Constrained;
     total.penalty = r.penalty;

@@ -83,9 +83,13 @@ void check_eigenpair(const QeProblem& p, const QeResult& r) {
   Eigen::Index largest;
   r.f.cwiseAbs().maxCoeff(&largest);
   CHECK(r.f[largest] > 0.0);
-  CHECK((p.W * r.f - r.eigenvalue * m.cwiseProduct(r.f)).norm() <= 1e-8 * (p.W * r.f).norm());
+  // A combination of a cluster's eigenvectors (eigenvalues within 0.5%) is an eigenvector to
+  // within the cluster's spread.
+  CHECK(r.n_cluster >= 1);
+  const double spread = r.n_cluster > 1 ? 0.01 : 1e-8;
+  CHECK((p.W * r.f - r.eigenvalue * m.cwiseProduct(r.f)).norm() <= spread * (p.W * r.f).norm());
   const double energy = (r.eigenvalue - p.lambda) * (r.eigenvalue - p.lambda) * r.f.squaredNorm();
-  CHECK(r.energy == Approx(energy).epsilon(1e-6));
+  CHECK(r.energy == Approx(energy).epsilon(r.n_cluster > 1 ? 0.05 : 1e-6));
   CHECK(r.constraint_residual_max == 0.0);
   CHECK(r.factor_nnz >= p.W.rows());
 }
@@ -107,6 +111,15 @@ TEST_CASE("eigen mode on the sphere: the eigenvalue nearest lambda, f in its clu
     if (std::abs(s.mu[j] - s.mu[k]) < 0.1 * std::abs(s.mu[k]))
       outside -= s.vectors.col(j).dot(p.mass.cwiseProduct(r.f)) * s.vectors.col(j);
   CHECK(std::sqrt(outside.dot(p.mass.cwiseProduct(outside))) < 1e-8);
+  // Within a cluster f is a combination, not the one vector Lanczos returned first (the mesh's
+  // choice, often the most symmetric): at least two of the dense eigenvectors take part.
+  if (r.n_cluster > 1) {
+    int taking_part = 0;
+    for (Eigen::Index j = 0; j < s.mu.size(); ++j)
+      if (std::abs(s.mu[j] - s.mu[k]) < 0.1 * std::abs(s.mu[k]))
+        taking_part += std::abs(s.vectors.col(j).dot(p.mass.cwiseProduct(r.f))) > 0.1;
+    CHECK(taking_part >= 2);
+  }
 }
 
 TEST_CASE("eigen mode on an ellipsoid: the eigenvector of the dense solver", "[qe][eigen]") {

@@ -100,19 +100,20 @@ struct QeResult {
   int iterations = 0;                  ///< CG iterations (al-cholmod), Lanczos restarts (eigen
                                        ///< mode), 1 for kkt-umfpack
   double eigenvalue = 0.0;             ///< eigen mode: the eigenvalue mu used (W f = mu M f)
-  std::string blas;                    ///< BLAS library CHOLMOD runs on (for benchmarks)
-  double assemble_seconds = 0.0;       ///< scaling the problem (and, kkt-umfpack, forming H and
-                                       ///< the KKT matrix); al-cholmod's K counts as factorising
-  double penalty = 0.0;                ///< al-cholmod: rho of K = H + rho B^T B, scaled problem
-  double rcond = 0.0;                  ///< the factorisation's reciprocal condition estimate
-                                       ///< (CHOLMOD's or UMFPACK's; of the scaled matrix)
-  std::string ordering;                ///< CHOLMOD's fill-reducing ordering ("amd", "metis", ...)
-  int n_deflated = 0;                  ///< al-cholmod: nearly dependent constraint directions
-                                       ///< handled exactly (deflated) in the CG
-  int n_components = 1;                ///< connected pieces of the surface, each solved alone
-  int n_eigen_components = 0;          ///< of them, solved in the eigen mode (mode is
-                                       ///< constrained if any piece is; eigenvalue is the
-                                       ///< first eigen piece's)
+  int n_cluster = 0;  ///< eigen mode: eigenvalues within 0.5% of it whose vectors f combines
+  std::string blas;   ///< BLAS library CHOLMOD runs on (for benchmarks)
+  double assemble_seconds = 0.0;  ///< scaling the problem (and, kkt-umfpack, forming H and
+                                  ///< the KKT matrix); al-cholmod's K counts as factorising
+  double penalty = 0.0;           ///< al-cholmod: rho of K = H + rho B^T B, scaled problem
+  double rcond = 0.0;             ///< the factorisation's reciprocal condition estimate
+                                  ///< (CHOLMOD's or UMFPACK's; of the scaled matrix)
+  std::string ordering;           ///< CHOLMOD's fill-reducing ordering ("amd", "metis", ...)
+  int n_deflated = 0;             ///< al-cholmod: nearly dependent constraint directions
+                                  ///< handled exactly (deflated) in the CG
+  int n_components = 1;           ///< connected pieces of the surface, each solved alone
+  int n_eigen_components = 0;     ///< of them, solved in the eigen mode (mode is
+                                  ///< constrained if any piece is; eigenvalue is the
+                                  ///< first eigen piece's)
 };
 
 /// Solves the QE problem. A surface of several connected pieces (L's pattern; only when W is
