@@ -54,6 +54,11 @@ void add_options(CLI::App& app, Paths& p, prep::PrepOptions& o) {
                  "fits; 0 keeps them")
       ->capture_default_str()
       ->check(cli::closed(0.0, 100.0, "quad areas"));
+  app.add_flag("--tube-seams,!--no-tube-seams", o.tube_seams,
+               "Add a feature curve along every tube (a region between two closed curves without "
+               "corners, of Euler characteristic 0: an open cylinder, a boss's side wall), from "
+               "rim to rim, whose symmetric QE would be an axial wave with rings of crests "
+               "(default on)");
   app.add_option("--corner-window", o.corner_window,
                  "Keep an angle corner only if the curve turns by more than --corner-angle "
                  "between the points this many local quad edges before and after it, and no "

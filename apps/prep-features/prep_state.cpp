@@ -83,6 +83,7 @@ void fill_metrics(const PreparedSurface& s, Json& m) {
   m["density_max"] = s.r.maxCoeff();
   m["refined_from_vertices"] = s.refined_from_vertices;
   m["refined_from_faces"] = s.refined_from_faces;
+  m["n_tube_seams"] = s.n_tube_seams;
   m["refine_method"] = s.refine_method;
   m["sliver_area_fraction"] = s.sliver_area_fraction;
   m["n_remesh_vertices"] = s.n_remesh_vertices;
@@ -112,6 +113,7 @@ Json parameters_json(const PrepOptions& o, const std::string& mesh_path,
               {"density", o.density},
               {"lambda", optional_number(o.lambda)},
               {"target_quads", optional_number(o.target_quads)},
+              {"tube_seams", o.tube_seams},
               {"refine", o.refine},
               {"refine_mu", o.refine_mu},
               {"max_vertices", o.max_vertices}};

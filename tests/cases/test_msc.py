@@ -122,12 +122,14 @@ def open_cylinder(nu=80, nv=40):
 
 
 def case_degenerate_layout_is_announced():
-    """On an open cylinder at 440 quads asked, the QE is an axial wave: rings of crests, which
-    persistence cancels down to 14 cells. extract-msc says so, with what to change."""
+    """On an open cylinder at 440 quads asked without its seam (--no-tube-seams), the QE is an
+    axial wave: rings of crests, which persistence cancels down to 14 cells. extract-msc says so,
+    with what to change."""
     out = harness.OUT / "cylinder"
     mesh = harness.OUT / "cylinder.off"
     mesh.write_text(open_cylinder())
-    run("prep-features", "--mesh", mesh, "--out", out / "prep", "--target-quads", "440")
+    run("prep-features", "--mesh", mesh, "--out", out / "prep", "--target-quads", "440",
+        "--no-tube-seams")
     run("build-operators", "--in", out / "prep", "--out", out / "ops")
     run("solve-qe", "--in", out / "ops", "--out", out / "qe")
     run("enhance-vibration", "--in", out / "qe", "--out", out / "vib")

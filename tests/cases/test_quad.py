@@ -650,8 +650,9 @@ def case_sliver_plate_is_remeshed():
     expect(prep["sliver_area_fraction"] > 0.2, "sliver plate: slivers measured")
     expect_equal(prep["refine_method"], "remeshing and bisection", "sliver plate: refine method")
     expect(prep["min_angle_deg"] > 20, f"sliver plate: min angle {prep['min_angle_deg']}")
-    expect_equal((prep["n_feature_curves"], prep["n_corners"]), (14, 8),
-                 "sliver plate: curves (12 edges, 2 hole rims) and corners")
+    expect_equal((prep["n_feature_curves"], prep["n_corners"], prep["n_tube_seams"]), (15, 10, 1),
+                 "sliver plate: curves (12 edges, 2 hole rims, the seam along the hole's wall), "
+                 "corners (8, and the seam's ends) and seams")
     expect(r["pure_quad"] and r["n_inverted_quads"] == 0, "sliver plate: pure quad, none inverted")
     expect(450 <= r["n_quads"] <= 750, f"sliver plate: {r['n_quads']} quads for 600")
     expect(r["n_singularities"] <= 70, f"sliver plate: {r['n_singularities']} singularities")
@@ -733,3 +734,20 @@ def case_repeated_eigenvalues_give_a_generic_qe():
         expect(lo <= r["n_quads"] <= hi, f"{name}: {r['n_quads']} quads")
         expect(r["n_singularities"] <= most_singular, f"{name}: {r['n_singularities']} singularities")
         expect(r["min_scaled_jacobian"] > min_sj, f"{name}: min SJ {r['min_scaled_jacobian']}")
+
+
+def case_tube_gets_a_seam():
+    """An open cylinder: prep-features adds a feature curve from rim to rim (tube_seams.hpp), and
+    the QE, symmetric no more, gives a grid at any count (without the seam: 14 cells at 440
+    asked, test_msc.degenerate_layout_is_announced)."""
+    shapes = shapes_module()
+    V, F = shapes.SHAPES["cylinder_open"]()
+    mesh = harness.OUT / "cylinder_open.off"
+    write_pieces(mesh, [(V, F, (0, 0, 0))])
+    out, r = pieces_chain("cylinder_open", mesh, "--target-quads", "440")
+    expect_equal(metrics(out / "prep")["n_tube_seams"], 1, "cylinder: seams")
+    expect(r["pure_quad"] and r["n_inverted_quads"] == 0, "cylinder: pure quad, none inverted")
+    expect(400 <= r["n_quads"] <= 500, f"cylinder: {r['n_quads']} quads for 440")
+    expect_equal(r["n_singularities"], 0, "cylinder: singularities")
+    expect(r["min_scaled_jacobian"] > 0.9, f"cylinder: min SJ {r['min_scaled_jacobian']}")
+    expect(r["hausdorff_fraction_of_diagonal"] < 0.003, "cylinder: Hausdorff distance")

@@ -359,6 +359,7 @@ PreparedSurface prepare_surface(const mesh::PolygonSoup& soup, const std::string
   start(timer, "corners");
   thin_corners(o, s);
   prune_short_features(o, fo.user_edges, static_cast<int>(clean.F.rows()), s);
+  if (o.tube_seams) s.features = features::add_tube_seams(s.V, s.F, s.features, &s.n_tube_seams);
 
   start(timer, "refine");
   refine(o, s);

@@ -1,0 +1,178 @@
+#include "specquad/features/tube_seams.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <set>
+#include <utility>
+#include <vector>
+
+#include "specquad/core/disjoint_sets.hpp"
+#include "specquad/features/thin_corners.hpp"
+#include "specquad/mesh/edge_topology.hpp"
+
+namespace specquad::features {
+namespace {
+
+/// The curve id of every edge of `topo` (-1 off the curves).
+std::vector<int> curve_of_edges(const mesh::EdgeTopology& topo, const FeatureGraph& g) {
+  std::vector<int> curve(static_cast<std::size_t>(topo.E.rows()), -1);
+  for (Eigen::Index e = 0; e < g.curve_edges.rows(); ++e) {
+    const int t = topo.find(g.curve_edges(e, 0), g.curve_edges(e, 1));
+    if (t >= 0) curve[t] = g.edge_curve(e);
+  }
+  return curve;
+}
+
+/// A closed curve none of whose vertices is a corner.
+bool closed_without_corners(const FeatureGraph& g, int c) {
+  const std::vector<int>& chain = g.curves[c];
+  if (chain.size() < 3 || chain.front() != chain.back()) return false;
+  return std::none_of(chain.begin(), chain.end(), [&](int v) {
+    return g.vertex_tag[v] == static_cast<std::uint8_t>(VertexTag::Corner);
+  });
+}
+
+/// A region between the curves: its faces, and the curves on its border.
+struct Region {
+  std::vector<int> faces;
+  std::set<int> border_curves;
+  bool border_off_curves = false;  ///< a border edge that is no curve edge (cannot happen)
+};
+
+std::vector<Region> curve_regions(const Eigen::MatrixXi& F, const mesh::EdgeTopology& topo,
+                                  const std::vector<int>& curve) {
+  DisjointSets sets(static_cast<int>(F.rows()));
+  for (Eigen::Index e = 0; e < topo.E.rows(); ++e)
+    if (curve[e] < 0 && topo.EF(e, 1) >= 0) sets.unite(topo.EF(e, 0), topo.EF(e, 1));
+  std::vector<int> index(static_cast<std::size_t>(F.rows()), -1);
+  std::vector<Region> regions;
+  for (int f = 0; f < F.rows(); ++f) {
+    const int root = sets.find(f);
+    if (index[root] < 0) {
+      index[root] = static_cast<int>(regions.size());
+      regions.emplace_back();
+    }
+    regions[index[root]].faces.push_back(f);
+  }
+  for (Eigen::Index e = 0; e < topo.E.rows(); ++e) {
+    const int a = topo.EF(e, 0), b = topo.EF(e, 1);
+    const bool border = b < 0 || sets.find(a) != sets.find(b);
+    if (!border) continue;
+    for (int f : {a, b}) {
+      if (f < 0) continue;
+      Region& r = regions[index[sets.find(f)]];
+      if (curve[e] >= 0)
+        r.border_curves.insert(curve[e]);
+      else
+        r.border_off_curves = true;
+    }
+  }
+  return regions;
+}
+
+/// V - E + F of a set of faces.
+int euler_characteristic(const Eigen::MatrixXi& F, const mesh::EdgeTopology& topo,
+                         const std::vector<int>& faces) {
+  std::set<int> vertices, edges;
+  for (int f : faces)
+    for (int k = 0; k < 3; ++k) {
+      vertices.insert(F(f, k));
+      edges.insert(topo.FE(f, k));
+    }
+  return static_cast<int>(vertices.size()) - static_cast<int>(edges.size()) +
+         static_cast<int>(faces.size());
+}
+
+/// The shortest chain of interior edges of `faces` (both sides in the region, no curve edge) from
+/// a vertex of curve `from` to one of curve `to`, as a vertex list; empty if there is none.
+std::vector<int> shortest_seam(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                               const mesh::EdgeTopology& topo, const std::vector<int>& curve,
+                               const FeatureGraph& g, const std::vector<int>& faces, int from,
+                               int to) {
+  const int n = static_cast<int>(V.rows());
+  std::vector<char> in_region(static_cast<std::size_t>(F.rows()), 0);
+  for (int f : faces) in_region[f] = 1;
+  std::vector<std::vector<std::pair<int, double>>> next(static_cast<std::size_t>(n));
+  for (Eigen::Index e = 0; e < topo.E.rows(); ++e) {
+    const int a = topo.EF(e, 0), b = topo.EF(e, 1);
+    if (curve[e] >= 0 || b < 0 || !in_region[a] || !in_region[b]) continue;
+    const int u = topo.E(e, 0), w = topo.E(e, 1);
+    const double length = (V.row(u) - V.row(w)).norm();
+    next[u].emplace_back(w, length);
+    next[w].emplace_back(u, length);
+  }
+  std::vector<double> distance(static_cast<std::size_t>(n),
+                               std::numeric_limits<double>::infinity());
+  std::vector<int> previous(static_cast<std::size_t>(n), -1);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  for (int v : g.curves[from]) {
+    distance[v] = 0.0;
+    queue.emplace(0.0, v);
+  }
+  std::vector<char> target(static_cast<std::size_t>(n), 0);
+  for (int v : g.curves[to]) target[v] = 1;
+  while (!queue.empty()) {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > distance[v]) continue;
+    if (target[v]) {
+      std::vector<int> chain{v};
+      while (previous[chain.back()] >= 0) chain.push_back(previous[chain.back()]);
+      return chain;
+    }
+    for (const auto& [w, length] : next[v])
+      if (d + length < distance[w]) {
+        distance[w] = d + length;
+        previous[w] = v;
+        queue.emplace(distance[w], w);
+      }
+  }
+  return {};
+}
+
+}  // namespace
+
+FeatureGraph add_tube_seams(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                            const FeatureGraph& g, int* n_seams) {
+  if (n_seams) *n_seams = 0;
+  const mesh::EdgeTopology topo = mesh::edge_topology(F, static_cast<int>(V.rows()));
+  const std::vector<int> curve = curve_of_edges(topo, g);
+  std::vector<std::vector<int>> seams;
+  for (const Region& r : curve_regions(F, topo, curve)) {
+    if (r.border_off_curves || r.border_curves.size() != 2) continue;
+    const int a = *r.border_curves.begin(), b = *r.border_curves.rbegin();
+    if (!closed_without_corners(g, a) || !closed_without_corners(g, b)) continue;
+    if (euler_characteristic(F, topo, r.faces) != 0) continue;
+    std::vector<int> seam = shortest_seam(V, F, topo, curve, g, r.faces, a, b);
+    if (seam.size() >= 2) seams.push_back(std::move(seam));
+  }
+  if (seams.empty()) return g;
+
+  std::vector<std::array<int, 3>> edges;  // a < b, kind
+  for (Eigen::Index e = 0; e < g.curve_edges.rows(); ++e)
+    edges.push_back({g.curve_edges(e, 0), g.curve_edges(e, 1), static_cast<int>(g.edge_kind[e])});
+  std::vector<int> corners = g.corners;
+  for (const std::vector<int>& seam : seams) {
+    for (std::size_t i = 0; i + 1 < seam.size(); ++i)
+      edges.push_back({std::min(seam[i], seam[i + 1]), std::max(seam[i], seam[i + 1]),
+                       static_cast<int>(CurveKind::Feature)});
+    corners.push_back(seam.front());
+    corners.push_back(seam.back());
+  }
+  std::sort(edges.begin(), edges.end());
+  std::sort(corners.begin(), corners.end());
+  corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+  Eigen::MatrixXi curve_edges(static_cast<Eigen::Index>(edges.size()), 2);
+  std::vector<CurveKind> kind;
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    curve_edges.row(static_cast<Eigen::Index>(e)) << edges[e][0], edges[e][1];
+    kind.push_back(static_cast<CurveKind>(edges[e][2]));
+  }
+  if (n_seams) *n_seams = static_cast<int>(seams.size());
+  return build_feature_graph(V, F, curve_edges, kind, corners, kNoAngleCorners);
+}
+
+}  // namespace specquad::features
