@@ -10,6 +10,7 @@ add_library(specquad_features
   src/prune_features.cpp
   src/thin_corners.cpp
   src/tube_seams.cpp
+  src/curve_regions.cpp
   src/isotropic_remesh.cpp)   # the only translation unit here that includes CGAL
 target_include_directories(specquad_features PUBLIC include)
 target_link_libraries(specquad_features PUBLIC specquad_mesh specquad_core Eigen3::Eigen

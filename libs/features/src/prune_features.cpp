@@ -2,6 +2,7 @@
 
 #include "specquad/features/prune_features.hpp"
 
+#include "specquad/features/curve_regions.hpp"
 #include "specquad/mesh/edge_topology.hpp"
 #include "specquad/spatial/closest_point.hpp"
 
@@ -177,36 +178,13 @@ FeatureGraph without_curves(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   return build_feature_graph(V, F, kept, kinds, {}, corner_angle_deg, smooth_vertices);
 }
 
-/// Region id of every face: faces joined across edges that are not curve edges, numbered in the
-/// order of their first face. `curve_of_edge` is per edge of `topo` (-1 off the curves).
-std::vector<int> curve_regions(const mesh::EdgeTopology& topo,
-                               const std::vector<int>& curve_of_edge, int n_faces, int& n_regions) {
-  std::vector<int> parent(static_cast<std::size_t>(n_faces));
-  std::iota(parent.begin(), parent.end(), 0);
-  for (Eigen::Index e = 0; e < topo.E.rows(); ++e)
-    if (!topo.is_boundary(static_cast<int>(e)) && curve_of_edge[e] < 0)
-      parent[find_root(parent, topo.EF(e, 0))] = find_root(parent, topo.EF(e, 1));
-  std::vector<int> id_of_root(static_cast<std::size_t>(n_faces), -1), region(parent.size());
-  n_regions = 0;
-  for (int f = 0; f < n_faces; ++f) {
-    int& id = id_of_root[find_root(parent, f)];
-    if (id < 0) id = n_regions++;
-    region[f] = id;
-  }
-  return region;
-}
-
 /// The curve to remove for the smallest region below its area threshold (prune_small_regions),
 /// or -1 if no such region has a removable curve on its border.
 int curve_closing_small_region(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                                const mesh::EdgeTopology& topo, const Eigen::VectorXd& face_area,
                                const FeatureGraph& g, const Eigen::VectorXd& min_area,
                                const EdgeSet& protected_edges) {
-  std::vector<int> curve_of_edge(static_cast<std::size_t>(topo.E.rows()), -1);
-  for (Eigen::Index k = 0; k < g.curve_edges.rows(); ++k) {
-    const int e = topo.find(g.curve_edges(k, 0), g.curve_edges(k, 1));
-    if (e >= 0) curve_of_edge[e] = g.edge_curve(k);
-  }
+  const std::vector<int> curve_of_edge = curve_of_edges(topo, g);
   int n_regions = 0;
   const int n_faces = static_cast<int>(F.rows());
   const std::vector<int> region = curve_regions(topo, curve_of_edge, n_faces, n_regions);

@@ -8,22 +8,12 @@
 #include <utility>
 #include <vector>
 
-#include "specquad/core/disjoint_sets.hpp"
+#include "specquad/features/curve_regions.hpp"
 #include "specquad/features/thin_corners.hpp"
 #include "specquad/mesh/edge_topology.hpp"
 
 namespace specquad::features {
 namespace {
-
-/// The curve id of every edge of `topo` (-1 off the curves).
-std::vector<int> curve_of_edges(const mesh::EdgeTopology& topo, const FeatureGraph& g) {
-  std::vector<int> curve(static_cast<std::size_t>(topo.E.rows()), -1);
-  for (Eigen::Index e = 0; e < g.curve_edges.rows(); ++e) {
-    const int t = topo.find(g.curve_edges(e, 0), g.curve_edges(e, 1));
-    if (t >= 0) curve[t] = g.edge_curve(e);
-  }
-  return curve;
-}
 
 /// A closed curve none of whose vertices is a corner.
 bool closed_without_corners(const FeatureGraph& g, int c) {
@@ -41,32 +31,22 @@ struct Region {
   bool border_off_curves = false;  ///< a border edge that is no curve edge (cannot happen)
 };
 
-std::vector<Region> curve_regions(const Eigen::MatrixXi& F, const mesh::EdgeTopology& topo,
-                                  const std::vector<int>& curve) {
-  DisjointSets sets(static_cast<int>(F.rows()));
-  for (Eigen::Index e = 0; e < topo.E.rows(); ++e)
-    if (curve[e] < 0 && topo.EF(e, 1) >= 0) sets.unite(topo.EF(e, 0), topo.EF(e, 1));
-  std::vector<int> index(static_cast<std::size_t>(F.rows()), -1);
-  std::vector<Region> regions;
-  for (int f = 0; f < F.rows(); ++f) {
-    const int root = sets.find(f);
-    if (index[root] < 0) {
-      index[root] = static_cast<int>(regions.size());
-      regions.emplace_back();
-    }
-    regions[index[root]].faces.push_back(f);
-  }
+/// The regions between the curves with their faces and border curves.
+std::vector<Region> regions_between(const Eigen::MatrixXi& F, const mesh::EdgeTopology& topo,
+                                    const std::vector<int>& curve) {
+  int n_regions = 0;
+  const std::vector<int> region = curve_regions(topo, curve, static_cast<int>(F.rows()), n_regions);
+  std::vector<Region> regions(static_cast<std::size_t>(n_regions));
+  for (int f = 0; f < F.rows(); ++f) regions[region[f]].faces.push_back(f);
   for (Eigen::Index e = 0; e < topo.E.rows(); ++e) {
     const int a = topo.EF(e, 0), b = topo.EF(e, 1);
-    const bool border = b < 0 || sets.find(a) != sets.find(b);
-    if (!border) continue;
+    if (b >= 0 && region[a] == region[b]) continue;  // inside a region
     for (int f : {a, b}) {
       if (f < 0) continue;
-      Region& r = regions[index[sets.find(f)]];
       if (curve[e] >= 0)
-        r.border_curves.insert(curve[e]);
+        regions[region[f]].border_curves.insert(curve[e]);
       else
-        r.border_off_curves = true;
+        regions[region[f]].border_off_curves = true;
     }
   }
   return regions;
@@ -141,7 +121,7 @@ FeatureGraph add_tube_seams(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   const mesh::EdgeTopology topo = mesh::edge_topology(F, static_cast<int>(V.rows()));
   const std::vector<int> curve = curve_of_edges(topo, g);
   std::vector<std::vector<int>> seams;
-  for (const Region& r : curve_regions(F, topo, curve)) {
+  for (const Region& r : regions_between(F, topo, curve)) {
     if (r.border_off_curves || r.border_curves.size() != 2) continue;
     const int a = *r.border_curves.begin(), b = *r.border_curves.rbegin();
     if (!closed_without_corners(g, a) || !closed_without_corners(g, b)) continue;
