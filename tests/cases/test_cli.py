@@ -22,7 +22,8 @@ OPTIONS = {
         "--min-region-quads": "quad areas", "--density": "normalised units",
         "--lambda": "normalised surface", "--target-quads": "quad count",
         "--refine": None, "--refine-mu": "fraction of the target quad edge",
-        "--max-vertices": "vertices", "--repair": None,
+        "--max-vertices": "vertices", "--repair": None, "--tube-seams": None,
+        "--no-tube-seams": None,
     },
     "build-operators": {
         "--in": None, "--out": None, "--mass": None,

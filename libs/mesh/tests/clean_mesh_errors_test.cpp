@@ -134,7 +134,9 @@ TEST_CASE("clean_mesh: orientation", "[mesh][clean]") {
   std::swap(s.polygons[3][1], s.polygons[3][2]);
   expect_error<TopologyError>([&] { clean(s); },
                               {"in.obj: inconsistent orientation", "face", "3", "same direction"});
-  expect_error<TopologyError>([] { clean(moebius_strip(8)); }, {"inconsistent orientation"});
+  // Without repair too, a surface no orientation fits is named as such (repair cannot help).
+  expect_error<TopologyError>([] { clean(moebius_strip(8)); },
+                              {"in.obj: the surface is not orientable"});
   expect_error<TopologyError>([] { clean(moebius_strip(8), true); },
                               {"in.obj: the surface is not orientable"});
 }
