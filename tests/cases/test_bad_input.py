@@ -2,7 +2,7 @@
 leaves no output directory (Foundation issue, 'Meshes')."""
 import pathlib
 
-from harness import OUT, expect, expect_equal, run
+from harness import OUT, expect, expect_equal, metrics, run
 import harness
 
 TRI = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"
@@ -115,6 +115,19 @@ def case_moebius_strip_is_not_orientable():
     """Without --repair the error names the impossibility, rather than offering --repair."""
     expect_rejected("moebius", moebius_strip(), "not orientable")
     expect_rejected("moebius_repair", moebius_strip(), "not orientable", "--repair")
+
+
+def case_unwelded_triangle_soup_is_named():
+    """Each triangle with its own three vertices (as some exporters write OBJ) falls into one part
+    per triangle; the error says the triangles are not joined and that --repair merges them,
+    rather than offering to drop the parts as too small."""
+    soup = ("OFF\n6 2 0\n0 0 0\n1 0 0\n1 1 0\n0 0 0\n1 1 0\n0 1 0\n"
+            "3 0 1 2\n3 3 4 5\n")
+    error = expect_rejected("unwelded", soup, "not joined")
+    expect("--repair merges" in error, f"unwelded: {error!r} does not offer --repair")
+    out = harness.OUT / "unwelded.repaired"
+    run("prep-features", "--mesh", harness.OUT / "unwelded.off", "--out", out, "--repair")
+    expect_equal(metrics(out)["n_vertices"] >= 4, True, "unwelded: repaired and prepared")
 
 
 def case_bad_parameters():

@@ -1,6 +1,7 @@
 #include "specquad/prep/prepare_surface.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -171,6 +172,32 @@ mesh::PolygonSoup without_parts(const mesh::PolygonSoup& soup, const mesh::Clean
   return out;
 }
 
+/// How many vertices of V share their position exactly with a vertex of another of `parts`
+/// (the parts touch there without being joined).
+int vertices_joining_parts(const Eigen::MatrixXd& V, const std::vector<MeshPart>& parts) {
+  std::vector<std::pair<std::array<double, 3>, int>> points;  // position, part
+  for (const MeshPart& part : parts)
+    for (int v : part.vertices) points.push_back({{V(v, 0), V(v, 1), V(v, 2)}, part.index});
+  std::sort(points.begin(), points.end());
+  int n = 0;
+  for (std::size_t i = 1; i < points.size(); ++i)
+    n += points[i].first == points[i - 1].first && points[i].second != points[i - 1].second;
+  return n;
+}
+
+/// Without --repair, throws InvalidInput if parts touch at coincident vertices: an unwelded
+/// triangle soup (each triangle its own part), not an assembly.
+void refuse_unwelded(const Eigen::MatrixXd& V, const std::vector<MeshPart>& parts,
+                     const PrepOptions& o, const std::string& label) {
+  if (o.repair || parts.size() < 2) return;
+  const int joining = vertices_joining_parts(V, parts);
+  if (joining == 0) return;
+  throw InvalidInput(label + ": the mesh falls into " + std::to_string(parts.size()) +
+                     " parts that touch at " + std::to_string(joining) +
+                     " coincident vertices: its triangles are not joined (an unwelded triangle "
+                     "soup, as some exporters write); --repair merges them");
+}
+
 /// If parts of s are too small for its element size: without --repair (or if every part is),
 /// throws InvalidInput naming the first; with it, prepares the soup again without them, so that
 /// lambda, the density and the normalisation follow the parts that stay, and returns that with
@@ -180,6 +207,7 @@ std::optional<PreparedSurface> without_small_parts(
     const std::vector<std::array<int, 2>>& user_edges, const PrepOptions& o, PhaseTimer* timer,
     const PreparedSurface& s) {
   const std::vector<MeshPart> parts = mesh_parts(s.V, s.F, s.r, s.lambda);
+  refuse_unwelded(s.V, parts, o, label);
   const std::vector<MeshPart> small = too_small(parts);
   if (small.empty()) return std::nullopt;
   const std::size_t n_parts = parts.size();
