@@ -11,6 +11,8 @@ cylinder_open  an open cylinder, radius 1, height 2, an 80 x 40 grid (a surface 
 torus          a torus, radii 2 and 0.7, a 120 x 40 grid (closed, no features)
 uvsphere       a unit UV sphere, 60 x 30, its poles welded (closed, fans at the poles)
 mobius         a Moebius strip (not orientable: must be refused)
+can            a closed cylinder, radius 1, height 3, as a coarse CAD export: a 32-gon prism,
+               its caps fans of slivers (128 triangles)
 """
 import argparse
 import math
@@ -74,6 +76,16 @@ def mobius(n=120, m=10):
     return V[:n * (m + 1)], [tuple(remap.get(i, i) for i in f) for f in F]
 
 
+def can(n=32, height=3.0):
+    V = [(math.cos(2 * math.pi * i / n), math.sin(2 * math.pi * i / n), z)
+         for z in (0.0, height) for i in range(n)] + [(0.0, 0.0, 0.0), (0.0, 0.0, height)]
+    F = []
+    for i in range(n):
+        a, b = i, (i + 1) % n
+        F += [(a, b, n + b), (a, n + b, n + a), (2 * n, b, a), (2 * n + 1, n + a, n + b)]
+    return V, F
+
+
 SHAPES = {
     "cube12": cube12,
     "two_triangles": lambda: grid(1, 1, lambda u, v: (u, v, 0.0)),
@@ -88,6 +100,7 @@ SHAPES = {
         math.cos(2 * math.pi * u) * math.sin(math.pi * v),
         math.sin(2 * math.pi * u) * math.sin(math.pi * v), math.cos(math.pi * v)), True)),
     "mobius": mobius,
+    "can": can,
 }
 
 
