@@ -99,3 +99,18 @@ def expected_failure(reason: str):
         run_case.__name__ = fn.__name__
         return run_case
     return wrap
+
+
+def shapes():
+    """scripts/make_shapes.py as a module: SHAPES[name]() gives (vertices, faces)."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("make_shapes", SOURCE / "scripts" / "make_shapes.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def off_text(V, F):
+    """(vertices, triangles) as OFF text."""
+    return ("OFF\n%d %d 0\n" % (len(V), len(F)) + "".join("%.17g %.17g %.17g\n" % tuple(v) for v in V) +
+            "".join("3 %d %d %d\n" % tuple(f) for f in F))

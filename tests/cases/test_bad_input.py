@@ -93,28 +93,11 @@ def case_inconsistent_orientation():
     expect_rejected("orient", SQUARE2.replace("3 0 2 3", "3 0 3 2"), "orient")
 
 
-def moebius_strip(n=12):
-    """A Moebius strip of n quads (2n triangles) as OFF text: no orientation is consistent."""
-    import math
-    V = []
-    for i in range(n):
-        t = 2 * math.pi * i / n
-        for w in (-0.3, 0.3):
-            r = 1 + w * math.cos(t / 2)
-            V.append((r * math.cos(t), r * math.sin(t), w * math.sin(t / 2)))
-    F = []
-    for i in range(n):
-        a, b = 2 * i, 2 * i + 1
-        c, d = (2 * i + 2, 2 * i + 3) if i + 1 < n else (1, 0)  # the half twist
-        F += [(a, c, d), (a, d, b)]
-    return ("OFF\n%d %d 0\n" % (len(V), len(F)) + "".join("%r %r %r\n" % v for v in V) +
-            "".join("3 %d %d %d\n" % f for f in F))
-
-
 def case_moebius_strip_is_not_orientable():
     """Without --repair the error names the impossibility, rather than offering --repair."""
-    expect_rejected("moebius", moebius_strip(), "not orientable")
-    expect_rejected("moebius_repair", moebius_strip(), "not orientable", "--repair")
+    moebius = harness.off_text(*harness.shapes().SHAPES["mobius"]())
+    expect_rejected("moebius", moebius, "not orientable")
+    expect_rejected("moebius_repair", moebius, "not orientable", "--repair")
 
 
 def case_unwelded_triangle_soup_is_named():

@@ -106,28 +106,13 @@ def case_qstate_vtu_shows_nodes_arcs_and_f():
     expect_equal(len(set(ids)), m["n_arcs"], "arcs in the arcs file")
 
 
-def open_cylinder(nu=80, nv=40):
-    """The open cylinder of radius 1 and height 2 (z in [0, 2]) as OFF text: an nu x nv grid of
-    squares split into two triangles, outward oriented."""
-    import math
-    V = [(math.cos(2 * math.pi * i / nu), math.sin(2 * math.pi * i / nu), 2 * j / nv)
-         for i in range(nu) for j in range(nv + 1)]
-    F = []
-    for i in range(nu):
-        for j in range(nv):
-            a, b = i * (nv + 1) + j, ((i + 1) % nu) * (nv + 1) + j
-            F += [(a, b, b + 1), (a, b + 1, a + 1)]
-    return ("OFF\n%d %d 0\n" % (len(V), len(F)) + "".join("%r %r %r\n" % v for v in V) +
-            "".join("3 %d %d %d\n" % f for f in F))
-
-
 def case_degenerate_layout_is_announced():
     """On an open cylinder at 440 quads asked without its seam (--no-tube-seams), the QE is an
     axial wave: rings of crests, which persistence cancels down to 14 cells. extract-msc says so,
     with what to change."""
     out = harness.OUT / "cylinder"
     mesh = harness.OUT / "cylinder.off"
-    mesh.write_text(open_cylinder())
+    mesh.write_text(harness.off_text(*harness.shapes().SHAPES["cylinder_open"]()))
     run("prep-features", "--mesh", mesh, "--out", out / "prep", "--target-quads", "440",
         "--no-tube-seams")
     run("build-operators", "--in", out / "prep", "--out", out / "ops")

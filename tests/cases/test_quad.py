@@ -702,22 +702,12 @@ def case_strip_keeps_its_corners():
         expect(corner in points, f"strip: corner {corner} is not a quad vertex")
 
 
-def shapes_module():
-    """scripts/make_shapes.py as a module (the robustness shapes)."""
-    import importlib.util
-    spec = importlib.util.spec_from_file_location("make_shapes",
-                                                  harness.SOURCE / "scripts" / "make_shapes.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
 def case_repeated_eigenvalues_give_a_generic_qe():
     """Closed surfaces without features take the eigen mode; on a UV sphere the eigenvalue
     nearest lambda is a (split) multiplet and Lanczos's first vector was the zonal harmonic,
     whose crests are rings: one cell, refused by param-relax. A combination of the multiplet's
     vectors has isolated crests. On a torus the cos/sin pair is combined (a rotation of one)."""
-    shapes = shapes_module()
+    shapes = harness.shapes()
     for name, bounds in (("uvsphere", (200, 600, 40, 0.5)), ("torus", (250, 450, 4, 0.7))):
         V, F = shapes.SHAPES[name]()
         mesh = harness.OUT / f"{name}.off"
@@ -740,7 +730,7 @@ def case_tube_gets_a_seam():
     """An open cylinder: prep-features adds a feature curve from rim to rim (tube_seams.hpp), and
     the QE, symmetric no more, gives a grid at any count (without the seam: 14 cells at 440
     asked, test_msc.degenerate_layout_is_announced)."""
-    shapes = shapes_module()
+    shapes = harness.shapes()
     V, F = shapes.SHAPES["cylinder_open"]()
     mesh = harness.OUT / "cylinder_open.off"
     write_pieces(mesh, [(V, F, (0, 0, 0))])

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -13,6 +12,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include "specquad/core/errors.hpp"
+#include "specquad/mesh/edge_topology.hpp"
 #include "specquad/spatial/closest_point.hpp"
 
 namespace specquad::features {
@@ -23,26 +23,6 @@ using Point = Kernel::Point_3;
 using Mesh = CGAL::Surface_mesh<Point>;
 using VertexIndex = Mesh::Vertex_index;
 using EdgeIndex = Mesh::Edge_index;
-
-double triangle_area(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, Eigen::Index f) {
-  const Eigen::Vector3d a = V.row(F(f, 0)).transpose();
-  const Eigen::Vector3d b = V.row(F(f, 1)).transpose();
-  const Eigen::Vector3d c = V.row(F(f, 2)).transpose();
-  return 0.5 * (b - a).cross(c - a).norm();
-}
-
-/// The smallest interior angle of face f, in degrees.
-double smallest_angle_deg(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F, Eigen::Index f) {
-  double smallest = 180.0;
-  for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector3d p = V.row(F(f, k)).transpose();
-    const Eigen::Vector3d u = V.row(F(f, (k + 1) % 3)).transpose() - p;
-    const Eigen::Vector3d w = V.row(F(f, (k + 2) % 3)).transpose() - p;
-    smallest =
-        std::min(smallest, std::atan2(u.cross(w).norm(), u.dot(w)) * 180.0 / std::numbers::pi);
-  }
-  return smallest;
-}
 
 /// The vertices remeshing must not touch: the corners, and every curve vertex whose curve
 /// degree is not 2 (ends and junctions; build_feature_graph makes those corners too).
@@ -80,12 +60,12 @@ std::string too_many_vertices(double estimate, std::int64_t max_vertices, double
 
 double sliver_area_fraction(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                             double min_angle_deg) {
-  double total = 0.0, sliver = 0.0;
-  for (Eigen::Index f = 0; f < F.rows(); ++f) {
-    const double area = triangle_area(V, F, f);
-    total += area;
-    if (smallest_angle_deg(V, F, f) < min_angle_deg) sliver += area;
-  }
+  const Eigen::VectorXd area = mesh::face_areas(V, F);
+  const double total = area.sum();
+  const Eigen::VectorXd angle = mesh::smallest_angles_deg(V, F);
+  double sliver = 0.0;
+  for (Eigen::Index f = 0; f < F.rows(); ++f)
+    if (angle(f) < min_angle_deg) sliver += area(f);
   return total > 0.0 ? sliver / total : 0.0;
 }
 
@@ -95,8 +75,7 @@ RemeshResult remesh_isotropic(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F
   const double length = options.target_edge_length;
   if (!(length > 0.0 && std::isfinite(length)))
     throw InvalidInput("remeshing: target edge length must be positive");
-  double area = 0.0;
-  for (Eigen::Index f = 0; f < F.rows(); ++f) area += triangle_area(V, F, f);
+  const double area = mesh::face_areas(V, F).sum();
   // An equilateral mesh of edge `length` has about two triangles per vertex.
   const double estimate = area / (std::sqrt(3.0) / 4.0 * length * length) / 2.0;
   if (estimate > static_cast<double>(options.max_vertices))

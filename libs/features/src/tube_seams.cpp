@@ -52,17 +52,12 @@ std::vector<Region> regions_between(const Eigen::MatrixXi& F, const mesh::EdgeTo
   return regions;
 }
 
-/// V - E + F of a set of faces.
-int euler_characteristic(const Eigen::MatrixXi& F, const mesh::EdgeTopology& topo,
-                         const std::vector<int>& faces) {
-  std::set<int> vertices, edges;
-  for (int f : faces)
-    for (int k = 0; k < 3; ++k) {
-      vertices.insert(F(f, k));
-      edges.insert(topo.FE(f, k));
-    }
-  return static_cast<int>(vertices.size()) - static_cast<int>(edges.size()) +
-         static_cast<int>(faces.size());
+/// V - E + F of the region's faces.
+int euler_characteristic(const Eigen::MatrixXi& F, const std::vector<int>& faces, int n_vertices) {
+  Eigen::MatrixXi region(static_cast<Eigen::Index>(faces.size()), 3);
+  for (std::size_t i = 0; i < faces.size(); ++i)
+    region.row(static_cast<Eigen::Index>(i)) = F.row(faces[i]);
+  return mesh::euler_characteristic(region, n_vertices);
 }
 
 /// The shortest chain of interior edges of `faces` (both sides in the region, no curve edge) from
@@ -125,7 +120,7 @@ FeatureGraph add_tube_seams(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
     if (r.border_off_curves || r.border_curves.size() != 2) continue;
     const int a = *r.border_curves.begin(), b = *r.border_curves.rbegin();
     if (!closed_without_corners(g, a) || !closed_without_corners(g, b)) continue;
-    if (euler_characteristic(F, topo, r.faces) != 0) continue;
+    if (euler_characteristic(F, r.faces, static_cast<int>(V.rows())) != 0) continue;
     std::vector<int> seam = shortest_seam(V, F, topo, curve, g, r.faces, a, b);
     if (seam.size() >= 2) seams.push_back(std::move(seam));
   }

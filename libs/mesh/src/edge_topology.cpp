@@ -122,17 +122,21 @@ Eigen::MatrixXd face_normals(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F)
   return N;
 }
 
-double min_triangle_angle_deg(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
-  double best = 180.0;
+Eigen::VectorXd smallest_angles_deg(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
+  Eigen::VectorXd smallest = Eigen::VectorXd::Constant(F.rows(), 180.0);
   for (int f = 0; f < F.rows(); ++f)
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d p = V.row(F(f, k));
       const Eigen::Vector3d u = Eigen::Vector3d(V.row(F(f, (k + 1) % 3))) - p;
       const Eigen::Vector3d w = Eigen::Vector3d(V.row(F(f, (k + 2) % 3))) - p;
       const double angle = std::atan2(u.cross(w).norm(), u.dot(w));
-      best = std::min(best, angle * 180.0 / std::numbers::pi);
+      smallest(f) = std::min(smallest(f), angle * 180.0 / std::numbers::pi);
     }
-  return best;
+  return smallest;
+}
+
+double min_triangle_angle_deg(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F) {
+  return F.rows() ? smallest_angles_deg(V, F).minCoeff() : 180.0;
 }
 
 int euler_characteristic(const Eigen::MatrixXi& F, int n_vertices) {

@@ -31,7 +31,10 @@ std::vector<std::vector<int>> boundary_loops(const Eigen::MatrixXi& F, const Edg
 Eigen::VectorXd face_areas(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F);
 Eigen::MatrixXd face_normals(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F);
 
-/// Smallest interior angle over all triangles, in degrees.
+/// Each triangle's smallest interior angle (#F), in degrees.
+Eigen::VectorXd smallest_angles_deg(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F);
+
+/// Smallest interior angle over all triangles, in degrees (180 for no triangles).
 double min_triangle_angle_deg(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F);
 
 /// V - E + F counting only referenced vertices.
