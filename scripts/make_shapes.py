@@ -11,6 +11,7 @@ cylinder_open  an open cylinder, radius 1, height 2, an 80 x 40 grid (a surface 
 torus          a torus, radii 2 and 0.7, a 120 x 40 grid (closed, no features)
 uvsphere       a unit UV sphere, 60 x 30, its poles welded (closed, fans at the poles)
 mobius         a Moebius strip (not orientable: must be refused)
+fan_disk       the unit disk as a fan of 64 slivers around its centre (a round disk: symmetric)
 can            a closed cylinder, radius 1, height 3, as a coarse CAD export: a 32-gon prism,
                its caps fans of slivers (128 triangles)
 """
@@ -76,6 +77,12 @@ def mobius(n=120, m=10):
     return V[:n * (m + 1)], [tuple(remap.get(i, i) for i in f) for f in F]
 
 
+def fan_disk(n=64):
+    V = [(0.0, 0.0, 0.0)] + [(math.cos(2 * math.pi * i / n), math.sin(2 * math.pi * i / n), 0.0)
+                             for i in range(n)]
+    return V, [(0, 1 + i, 1 + (i + 1) % n) for i in range(n)]
+
+
 def can(n=32, height=3.0):
     V = [(math.cos(2 * math.pi * i / n), math.sin(2 * math.pi * i / n), z)
          for z in (0.0, height) for i in range(n)] + [(0.0, 0.0, 0.0), (0.0, 0.0, height)]
@@ -101,6 +108,7 @@ SHAPES = {
         math.sin(2 * math.pi * u) * math.sin(math.pi * v), math.cos(math.pi * v)), True)),
     "mobius": mobius,
     "can": can,
+    "fan_disk": fan_disk,
 }
 
 
