@@ -12,6 +12,7 @@ torus          a torus, radii 2 and 0.7, a 120 x 40 grid (closed, no features)
 uvsphere       a unit UV sphere, 60 x 30, its poles welded (closed, fans at the poles)
 mobius         a Moebius strip (not orientable: must be refused)
 fan_disk       the unit disk as a fan of 64 slivers around its centre (a round disk: symmetric)
+dome           a unit hemisphere, 60 x 15, its pole welded (a round disk that is not flat)
 can            a closed cylinder, radius 1, height 3, as a coarse CAD export: a 32-gon prism,
                its caps fans of slivers (128 triangles)
 """
@@ -106,6 +107,9 @@ SHAPES = {
     "uvsphere": lambda: welded(*grid(60, 30, lambda u, v: (
         math.cos(2 * math.pi * u) * math.sin(math.pi * v),
         math.sin(2 * math.pi * u) * math.sin(math.pi * v), math.cos(math.pi * v)), True)),
+    "dome": lambda: welded(*grid(60, 15, lambda u, v: (
+        math.cos(2 * math.pi * u) * math.sin(math.pi * v / 2),
+        math.sin(2 * math.pi * u) * math.sin(math.pi * v / 2), math.cos(math.pi * v / 2)), True)),
     "mobius": mobius,
     "can": can,
     "fan_disk": fan_disk,

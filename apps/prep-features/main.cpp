@@ -59,6 +59,11 @@ void add_options(CLI::App& app, Paths& p, prep::PrepOptions& o) {
                "corners, of Euler characteristic 0: an open cylinder, a boss's side wall), from "
                "rim to rim, whose symmetric QE would be an axial wave with rings of crests "
                "(default on)");
+  app.add_flag("--disk-seams,!--no-disk-seams", o.disk_seams,
+               "Add a feature curve across every round disk (a region bounded by one closed curve "
+               "without corners, of Euler characteristic 1: a circular plate, a dome), from rim "
+               "to rim, whose symmetric QE would be a radial wave with rings of crests (default "
+               "on)");
   app.add_option("--corner-window", o.corner_window,
                  "Keep an angle corner only if the curve turns by more than --corner-angle "
                  "between the points this many local quad edges before and after it, and no "

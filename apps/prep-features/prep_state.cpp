@@ -84,6 +84,7 @@ void fill_metrics(const PreparedSurface& s, Json& m) {
   m["refined_from_vertices"] = s.refined_from_vertices;
   m["refined_from_faces"] = s.refined_from_faces;
   m["n_tube_seams"] = s.n_tube_seams;
+  m["n_disk_seams"] = s.n_disk_seams;
   m["refine_method"] = s.refine_method;
   m["sliver_area_fraction"] = s.sliver_area_fraction;
   m["n_remesh_vertices"] = s.n_remesh_vertices;
@@ -114,6 +115,7 @@ Json parameters_json(const PrepOptions& o, const std::string& mesh_path,
               {"lambda", optional_number(o.lambda)},
               {"target_quads", optional_number(o.target_quads)},
               {"tube_seams", o.tube_seams},
+              {"disk_seams", o.disk_seams},
               {"refine", o.refine},
               {"refine_mu", o.refine_mu},
               {"max_vertices", o.max_vertices}};

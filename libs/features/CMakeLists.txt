@@ -9,7 +9,7 @@ add_library(specquad_features
   src/delaunay_flips.cpp
   src/prune_features.cpp
   src/thin_corners.cpp
-  src/tube_seams.cpp
+  src/symmetry_seams.cpp
   src/curve_regions.cpp
   src/isotropic_remesh.cpp)   # the only translation unit here that includes CGAL
 target_include_directories(specquad_features PUBLIC include)

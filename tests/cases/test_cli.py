@@ -23,7 +23,7 @@ OPTIONS = {
         "--lambda": "normalised surface", "--target-quads": "quad count",
         "--refine": None, "--refine-mu": "fraction of the target quad edge",
         "--max-vertices": "vertices", "--repair": None, "--tube-seams": None,
-        "--no-tube-seams": None,
+        "--no-tube-seams": None, "--disk-seams": None, "--no-disk-seams": None,
     },
     "build-operators": {
         "--in": None, "--out": None, "--mass": None,

@@ -81,8 +81,10 @@ def case_block():
     expect_equal(m["euler_characteristic"], -4, "block Euler characteristic (genus 3)")
     expect_equal(m["n_sharp_edges_detected"], 1027, "block edges sharper than 30 degrees")
     # The side walls of its two round bosses are tubes (between two circles without corners):
-    # each gets a seam, one more curve and two more corners (tube_seams.hpp).
+    # each gets a seam, one more curve and two more corners (symmetry_seams.hpp).
     expect_equal(m["n_tube_seams"], 2, "block tube seams")
+    # Their tops are round disks, but the tube seams put a corner on each top's rim first.
+    expect_equal(m["n_disk_seams"], 0, "block disk seams")
     expect_equal(m["n_feature_curves"], BLOCK_CURVES + 2, "block feature curves")
     expect_equal(m["n_corners"], BLOCK_CORNERS + 4, "block corners")
     expect_equal(m["n_short_features_removed"], 0, "block: nothing pruned at --min-feature-quads 0")
@@ -91,8 +93,10 @@ def case_block():
 def case_block_short_arc_piece_is_pruned():
     # The short arc piece between two darts (0.073 long in normalised units) is shorter than one
     # quad edge at 1500 quads (pi/sqrt(-lambda) = 0.082): by default it goes with its two corners.
-    # (Without the seams prep-features adds along the two bosses' side walls, tube_seams.hpp.)
-    _, m, _ = prep("block", "--target-quads", 1500, "--refine", "none", "--no-tube-seams")
+    # (Without the seams prep-features adds along the two bosses' side walls and, those gone,
+    # across their tops, symmetry_seams.hpp.)
+    _, m, _ = prep("block", "--target-quads", 1500, "--refine", "none", "--no-tube-seams",
+                   "--no-disk-seams")
     expect_equal(m["n_short_features_removed"], 1, "block short feature curves removed")
     expect(abs(m["short_feature_length_removed"] - 0.0726) < 0.001,
            f"removed length {m['short_feature_length_removed']}")

@@ -727,7 +727,7 @@ def case_repeated_eigenvalues_give_a_generic_qe():
 
 
 def case_tube_gets_a_seam():
-    """An open cylinder: prep-features adds a feature curve from rim to rim (tube_seams.hpp), and
+    """An open cylinder: prep-features adds a feature curve from rim to rim (symmetry_seams.hpp), and
     the QE, symmetric no more, gives a grid at any count (without the seam: 14 cells at 440
     asked, test_msc.degenerate_layout_is_announced)."""
     shapes = harness.shapes()
@@ -741,3 +741,23 @@ def case_tube_gets_a_seam():
     expect_equal(r["n_singularities"], 0, "cylinder: singularities")
     expect(r["min_scaled_jacobian"] > 0.9, f"cylinder: min SJ {r['min_scaled_jacobian']}")
     expect(r["hausdorff_fraction_of_diagonal"] < 0.003, "cylinder: Hausdorff distance")
+
+
+def case_round_disk_gets_a_seam():
+    """A round disk as a coarse CAD export (a fan of 64 slivers, remeshed): prep-features adds a
+    feature curve across it (symmetry_seams.hpp), and the QE, no longer a radial wave, gives a
+    layout of about the count asked. Without the seam, at the same default of 157: 228 quads, 43
+    singularities, min SJ 0.40, max aspect ratio 41 (docs/DESIGN.md "Round disks")."""
+    shapes = harness.shapes()
+    V, F = shapes.SHAPES["fan_disk"]()
+    mesh = harness.OUT / "fan_disk.off"
+    write_pieces(mesh, [(V, F, (0, 0, 0))])
+    out, r = pieces_chain("fan_disk", mesh)
+    prep = metrics(out / "prep")
+    expect_equal((prep["n_disk_seams"], prep["n_corners"]), (1, 2), "disk: seams and corners")
+    expect(r["pure_quad"] and r["n_inverted_quads"] == 0, "disk: pure quad, none inverted")
+    expect(0.8 * prep["target_quads"] <= r["n_quads"] <= 1.2 * prep["target_quads"],
+           f"disk: {r['n_quads']} quads for {prep['target_quads']}")
+    expect(r["n_singularities"] <= 25, f"disk: {r['n_singularities']} singularities")
+    expect(r["min_scaled_jacobian"] > 0.6, f"disk: min SJ {r['min_scaled_jacobian']}")
+    expect(r["max_aspect_ratio"] < 10, f"disk: max aspect ratio {r['max_aspect_ratio']}")

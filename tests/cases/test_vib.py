@@ -3,11 +3,12 @@ from harness import expect, expect_equal, metrics, run
 import harness
 
 
-def chain(model, lam, *vib_args):
+def chain(model, lam, *vib_args, prep_args=()):
     """prep -> ops -> qe -> vib, and extract-msc on both qe and vib; returns the states' dirs."""
     out = harness.OUT / model
     s = {k: out / k for k in ("prep", "ops", "qe", "vib", "msc_qe", "msc_vib")}
-    run("prep-features", "--mesh", harness.example(model), "--lambda", lam, "--out", s["prep"])
+    run("prep-features", "--mesh", harness.example(model), "--lambda", lam, "--out", s["prep"],
+        *prep_args)
     run("build-operators", "--in", s["prep"], "--out", s["ops"])
     run("solve-qe", "--in", s["ops"], "--out", s["qe"])
     run("enhance-vibration", "--in", s["qe"], "--out", s["vib"], *vib_args)
@@ -59,7 +60,9 @@ def case_square_lambda200_fig7():
 
 
 def case_disk_angular_vibration():
-    s = chain("disk", -600)
+    # The paper's disk (sec. 3.4), without the seam prep-features adds across a round disk
+    # (symmetry_seams.hpp): its QE vibrates mostly radially, and enhancement adds the angular waves.
+    s = chain("disk", -600, prep_args=("--no-disk-seams",))
     v, before, after = metrics(s["vib"]), metrics(s["msc_qe"]), metrics(s["msc_vib"])
     report("disk -600", v, before, after)
     check_history(v)

@@ -387,7 +387,9 @@ PreparedSurface prepare_surface(const mesh::PolygonSoup& soup, const std::string
   start(timer, "corners");
   thin_corners(o, s);
   prune_short_features(o, fo.user_edges, static_cast<int>(clean.F.rows()), s);
+  // Tubes first: a tube's seam puts a corner on the rim it shares with a disk (a boss's top).
   if (o.tube_seams) s.features = features::add_tube_seams(s.V, s.F, s.features, &s.n_tube_seams);
+  if (o.disk_seams) s.features = features::add_disk_seams(s.V, s.F, s.features, &s.n_disk_seams);
 
   start(timer, "refine");
   refine(o, s);

@@ -17,7 +17,7 @@
 #include "specquad/features/prune_features.hpp"
 #include "specquad/features/refine.hpp"
 #include "specquad/features/thin_corners.hpp"
-#include "specquad/features/tube_seams.hpp"
+#include "specquad/features/symmetry_seams.hpp"
 #include "specquad/mesh/clean_mesh.hpp"
 #include "specquad/mesh/normalise.hpp"
 
@@ -34,7 +34,8 @@ struct PrepOptions {
   double corner_window = 0.5;  ///< --corner-window, local quad edges; 0 keeps every angle corner
   double min_feature_separation = 0.05;  ///< --min-feature-separation, local quad edges; 0 off
   double min_region_quads = 0.5;         ///< --min-region-quads, local quad areas; 0 off
-  bool tube_seams = true;                ///< --tube-seams / --no-tube-seams (tube_seams.hpp)
+  bool tube_seams = true;                ///< --tube-seams / --no-tube-seams (symmetry_seams.hpp)
+  bool disk_seams = true;                ///< --disk-seams / --no-disk-seams (symmetry_seams.hpp)
   std::string density = "uniform";       ///< --density spec (features::parse_density_spec)
   std::optional<double> lambda;          ///< --lambda, negative
   std::optional<double> target_quads;    ///< --target-quads, positive
@@ -83,7 +84,8 @@ struct PreparedSurface {
   features::PruneReport close_report;   ///< feature curves within --min-feature-separation
   features::PruneReport region_report;  ///< curves closing regions below --min-region-quads
   features::CornerThinningReport corner_report;  ///< angle corners below the element size
-  int n_tube_seams = 0;                          ///< seams added across tubes (tube_seams.hpp)
+  int n_tube_seams = 0;                          ///< seams added across tubes (symmetry_seams.hpp)
+  int n_disk_seams = 0;                          ///< seams added across round disks (same)
   double lambda = 0.0;                           ///< the wave number used by later stages
   std::string lambda_source;                     ///< "lambda", "target-quads" or "default"
   double target_quads = 0.0;                     ///< the quad count lambda corresponds to
