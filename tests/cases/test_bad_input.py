@@ -201,3 +201,25 @@ def case_repair_drops_parts_too_small_for_the_element_size():
     expect_equal(m["n_boundary_loops"], 1, "the square's boundary alone")
     # build-operators stopped at the speck before (a stencil of 3 points); now it runs.
     run("build-operators", "--in", state, "--out", harness.OUT / "speck_repaired.ops")
+
+
+def case_thin_walls_of_slivers_name_the_remedy():
+    """A 10 x 5 x 0.2 sheet made by squashing a 30 x 30-per-face cube grid: its four walls are
+    slivers (angles of 2.3 degrees, 5.7% of the area, below the 10% that --refine auto remeshes).
+    build-operators cannot fit a stencil across such a wall; it exits 3 (numerical) and names the
+    remedy, --refine remesh, with which the operators build (docs/DESIGN.md "Remeshing slivers")."""
+    from test_quad import unit_cube
+    V, F = unit_cube(30)
+    mesh = OUT / "sheet.off"
+    mesh.write_text("OFF\n%d %d 0\n" % (len(V), len(F)) +
+                    "".join("%.17g %.17g %.17g\n" % (10 * x, 5 * y, 0.2 * z) for x, y, z in V) +
+                    "".join("3 %d %d %d\n" % f for f in F))
+    run("prep-features", "--mesh", mesh, "--out", OUT / "sheet.prep")
+    r = run("build-operators", "--in", OUT / "sheet.prep", "--out", OUT / "sheet.ops", check=False)
+    expect_equal(r.code, 3, f"sheet: build-operators' exit status (stderr: {r.stderr.strip()})")
+    errors = r.error_lines()
+    expect_equal(len(errors), 1, f"sheet: error lines in {r.stderr!r}")
+    expect("--refine remesh" in errors[0], f"sheet: {errors[0]!r} names no remedy")
+    expect(not (OUT / "sheet.ops").exists(), "sheet: an ops state after the failure")
+    run("prep-features", "--mesh", mesh, "--out", OUT / "sheet-remeshed.prep", "--refine", "remesh")
+    run("build-operators", "--in", OUT / "sheet-remeshed.prep", "--out", OUT / "sheet-remeshed.ops")

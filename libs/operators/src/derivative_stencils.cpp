@@ -132,8 +132,9 @@ VertexStencil fit_vertex(const ChartMesh& mesh, int v, const VertexRole& role,
     throw SolverError("derivative stencil at vertex " + std::to_string(v) + ": " +
                       std::to_string(out.chart.vertices.size()) + " points within " +
                       std::to_string(rings) +
-                      " rings do not determine a quadratic; the mesh is too sparse there "
-                      "(refine it, or check for an isolated vertex)");
+                      " rings do not determine a quadratic; the mesh is too sparse or its "
+                      "triangles too thin there: rerun prep-features with --refine remesh "
+                      "(make variable REFINE=remesh), or check for an isolated vertex");
   out.condition = fit.condition;
   const int terms[5] = {kU, kV, kUU, kUV, kVV};
   out.entries.resize(out.chart.vertices.size());
