@@ -12,6 +12,8 @@ torus          a torus, radii 2 and 0.7, a 120 x 40 grid (closed, no features)
 uvsphere       a unit UV sphere, 60 x 30, its poles welded (closed, fans at the poles)
 mobius         a Moebius strip (not orientable: must be refused)
 fan_disk       the unit disk as a fan of 64 slivers around its centre (a round disk: symmetric)
+capsule        a cylinder of radius 1 and height 2 with hemispherical ends, 64 x 48, its poles
+               welded (closed, no features, a surface of revolution with poles)
 dome           a unit hemisphere, 60 x 15, its pole welded (a round disk that is not flat)
 can            a closed cylinder, radius 1, height 3, as a coarse CAD export: a 32-gon prism,
                its caps fans of slivers (128 triangles)
@@ -84,6 +86,23 @@ def fan_disk(n=64):
     return V, [(0, 1 + i, 1 + (i + 1) % n) for i in range(n)]
 
 
+def capsule(nu=64, nv=48):
+    half = math.pi / 2
+    length = 2 * half + 2  # the profile: quarter circle, straight side, quarter circle
+
+    def point(u, v):
+        s, t = v * length, 2 * math.pi * u
+        if s < half:
+            r, z = math.cos(s - half), math.sin(s - half)
+        elif s < half + 2:
+            r, z = 1.0, s - half
+        else:
+            r, z = math.cos(s - half - 2), 2 + math.sin(s - half - 2)
+        return (r * math.cos(t), r * math.sin(t), z)
+
+    return welded(*grid(nu, nv, point, True))
+
+
 def can(n=32, height=3.0):
     V = [(math.cos(2 * math.pi * i / n), math.sin(2 * math.pi * i / n), z)
          for z in (0.0, height) for i in range(n)] + [(0.0, 0.0, 0.0), (0.0, 0.0, height)]
@@ -107,6 +126,7 @@ SHAPES = {
     "uvsphere": lambda: welded(*grid(60, 30, lambda u, v: (
         math.cos(2 * math.pi * u) * math.sin(math.pi * v),
         math.sin(2 * math.pi * u) * math.sin(math.pi * v), math.cos(math.pi * v)), True)),
+    "capsule": capsule,
     "dome": lambda: welded(*grid(60, 15, lambda u, v: (
         math.cos(2 * math.pi * u) * math.sin(math.pi * v / 2),
         math.sin(2 * math.pi * u) * math.sin(math.pi * v / 2), math.cos(math.pi * v / 2)), True)),
