@@ -89,6 +89,23 @@ void fill_metrics(const param::LayoutContext& ctx, const param::RelaxedParameter
   m["solve_seconds"] = r.relaxation.solve_seconds;
 }
 
+/// One warning line for the cells left out of the parameterisation (the manifest's `warnings`
+/// name up to 20 of them; each is also printed as a detail line, for --verbose).
+void print_left_out(const store::Json& m) {
+  const auto& warnings = m["warnings"];
+  if (warnings.empty()) return;
+  const int n_left = m["n_cells"].get<int>() - m["n_cells_parameterised"].get<int>();
+  for (const auto& w : warnings) log_detail("param-relax: " + w.get<std::string>());
+  std::string first = warnings.front().get<std::string>();
+  first = first.substr(0, first.find(": left out"));
+  log_warning("param-relax: " + std::to_string(n_left) + " of " +
+              std::to_string(m["n_cells"].get<int>()) +
+              " cells left out of the parameterisation (the first: " + first +
+              "); they stay in the quad mesh as quads between their nodes, which keep their "
+              "extract-msc positions (--resample fills them as Coons patches of their sides); "
+              "--verbose lists them");
+}
+
 void print_summary(const store::Json& m) {
   log_info("param-relax: " + std::to_string(m["n_cells"].get<int>()) + " cells; distortion mean " +
            std::to_string(m["distortion_mean_initial"].get<double>()) + " -> " +
@@ -98,7 +115,7 @@ void print_summary(const store::Json& m) {
            std::to_string(m["max_node_move_fraction_of_arc"].get<double>()) + " of the mean arc; " +
            std::to_string(m["n_flipped_triangles"].get<int>()) + " flipped small triangles; " +
            std::to_string(m["n_cells_parameterised"].get<int>()) + " of the cells parameterised");
-  for (const auto& w : m["warnings"]) log_warning("param-relax: " + w.get<std::string>());
+  print_left_out(m);
 }
 
 void run(const Paths& p, const param::RelaxOptions& o, const std::string& command) {
