@@ -21,6 +21,29 @@ struct Paths {
 /// persistence is measured as if the amplitude were this (docs/DESIGN.md "Local persistence").
 constexpr double kDefaultAmplitudeFloor = 0.001;
 
+/// The manifest's warnings, those about corners that are not minima of f along a curve in one
+/// line (each is also a detail line, for --verbose).
+void print_warnings(const store::Json& warnings) {
+  std::vector<std::string> corners;
+  for (const auto& w : warnings) {
+    const std::string line = w.get<std::string>();
+    if (line.ends_with(msc::kCornerNotMinimum)) {
+      corners.push_back(line);
+      log_detail("extract-msc: " + line);
+    } else {
+      log_warning("extract-msc: " + line);
+    }
+  }
+  if (corners.empty()) return;
+  const std::string first = corners.front().substr(
+      0, corners.front().size() - std::string_view(msc::kCornerNotMinimum).size() - 2);
+  log_warning("extract-msc: " + std::to_string(corners.size()) +
+              (corners.size() == 1 ? " corner is not a minimum of f along its curve"
+                                   : " corners are not minima of f along their curves") +
+              " (the first: " + first + "); the quads beside them may be poor; --verbose lists " +
+              (corners.size() == 1 ? "it" : "them"));
+}
+
 void print_summary(const store::Json& m) {
   log_info("extract-msc: " + std::to_string(m["n_minima"].get<int>()) + " minima, " +
            std::to_string(m["n_saddles"].get<int>()) + " saddles, " +
@@ -29,7 +52,7 @@ void print_summary(const store::Json& m) {
            std::to_string(m["n_cells"].get<int>()) + " cells are quads; Euler " +
            (m["euler_ok"].get<bool>() ? "ok" : "MISMATCH") + "; feature coverage " +
            std::to_string(m["feature_coverage"].get<double>()));
-  for (const auto& w : m["warnings"]) log_warning("extract-msc: " + w.get<std::string>());
+  print_warnings(m["warnings"]);
 }
 
 void run(const Paths& p, const msc::MscOptions& o, double amplitude_floor,

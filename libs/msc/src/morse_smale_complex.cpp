@@ -97,7 +97,7 @@ void warn_about_corners(const MeshComplex& c, MorseSmaleComplex& msc) {
         msc.warnings.push_back("curve " + std::to_string(c.edge_curve[n.cell]) +
                                ": f decreases from corner vertex " + std::to_string(v) +
                                " along the curve (saddle on edge " + std::to_string(n.cell) +
-                               "); the corner is not a minimum of f there");
+                               "); " + kCornerNotMinimum);
     }
   }
 }

@@ -93,6 +93,10 @@ struct MorseSmaleComplex {
   std::vector<std::string> warnings;   ///< curve stretches where f does not behave, etc.
 };
 
+/// The end of every warning about a corner next to a saddle on its curve (f decreases from the
+/// corner along the curve), so that a caller can tell those from the others.
+inline constexpr const char* kCornerNotMinimum = "the corner is not a minimum of f there";
+
 /// Computes the complex of f (#V) on the mesh complex (curves and corners included). `amplitude`
 /// (#V, relative_local_amplitude) makes the persistence threshold local when
 /// options.local_persistence is set; without it the threshold is global. `V` (#V x 3, the
