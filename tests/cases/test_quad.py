@@ -658,6 +658,19 @@ def case_sliver_plate_is_remeshed():
     expect(r["n_singularities"] <= 70, f"sliver plate: {r['n_singularities']} singularities")
     expect(r["min_scaled_jacobian"] > 0.5, f"sliver plate: min SJ {r['min_scaled_jacobian']}")
     expect(r["hausdorff_fraction_of_diagonal"] < 0.006, "sliver plate: Hausdorff distance")
+    # Its layout has a cell param-relax leaves out (1 of 572 today): one warning line says how
+    # many, --verbose names each (docs/DESIGN.md "Warnings in one line").
+    param = metrics(out / "param")
+    left_out = param["n_cells"] - param["n_cells_parameterised"]
+    expect(left_out >= 1, "sliver plate: no cell left out any more; test this on another input")
+    rerun = run("param-relax", "--in", out / "msc", "--out", out / "param-again")
+    lines = [w for w in rerun.stderr.splitlines() if "left out" in w]
+    expect_equal(len(lines), 1, f"sliver plate: lines about cells left out in {rerun.stderr!r}")
+    expect(lines[0].startswith("warning: param-relax: %d of %d cells left out"
+                               % (left_out, param["n_cells"])), f"sliver plate: {lines[0]!r}")
+    verbose = run("param-relax", "--in", out / "msc", "--out", out / "param-verbose", "--verbose")
+    named = [w for w in verbose.stderr.splitlines() if w.endswith(": left out of the parameterisation")]
+    expect_equal(len(named), min(left_out, 20), "sliver plate: cells named with --verbose")
 
 
 def case_coarse_cube_gets_a_grid_by_default():
