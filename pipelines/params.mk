@@ -51,8 +51,11 @@ VIB_XI ?= 100
 VIB_STEP_TOL ?= 0.1
 # param-relax: RELAX=0 keeps the independent per-cell maps
 RELAX ?= 1
-# subdivide: SUBDIV=K Catmull-Clark levels (4^K quads per cell); RESAMPLE=N an N x N grid per cell
-SUBDIV ?= 0
+# subdivide: SUBDIV=K Catmull-Clark levels (4^K quads per cell of the layout for QUADS);
+# SUBDIV=auto: QUADS is the final count, and from 4000 on the layout is for a quarter of it,
+# refined once, where that drops no feature (prep-features --layout-levels auto);
+# RESAMPLE=N an N x N grid per cell (with it, auto plans no level)
+SUBDIV ?= auto
 RESAMPLE ?= 1
 # subdivide: UNTANGLE=0 leaves inverted or badly shaped quads as the layout made them
 UNTANGLE ?= 1
@@ -86,6 +89,7 @@ PREP_ARGS := --mesh $(INPUT) $(WAVE_ARGS) --density $(DENSITY) --feature-angle $
   --min-region-quads $(MIN_REGION_QUADS) --refine $(REFINE) \
   --refine-mu $(REFINE_MU) $(if $(filter 1 yes true,$(REPAIR)),--repair) \
   $(if $(filter 0 no false,$(SEAMS)),--no-tube-seams --no-disk-seams) \
+  --layout-levels $(if $(and $(filter auto,$(SUBDIV)),$(filter 1,$(RESAMPLE))),auto,0) \
   $(if $(strip $(FEATURES)),--features $(FEATURES))
 
 OPS_ARGS := --max-stencil-condition $(STENCIL_CONDITION) --dependence-tolerance $(DEPENDENCE_TOL) \
@@ -95,7 +99,7 @@ MSC_ARGS := --persistence $(PERSISTENCE) --amplitude-floor $(AMPLITUDE_FLOOR)
 VIB_ARGS := --iters $(VIB_ITERS) --omega $(VIB_OMEGA) --xi $(VIB_XI) --step-tolerance $(VIB_STEP_TOL)
 PARAM_ARGS := $(if $(filter 0 no false,$(RELAX)),--no-relax)
 RENDER_ARGS := --up $(RENDER_UP) --view $(RENDER_VIEW)
-QUAD_ARGS := --resample $(RESAMPLE) $(if $(filter-out 0,$(SUBDIV)),--levels $(SUBDIV)) \
+QUAD_ARGS := --resample $(RESAMPLE) --levels $(if $(and $(filter auto,$(SUBDIV)),$(filter-out 1,$(RESAMPLE))),0,$(SUBDIV)) \
   $(if $(filter 0 no false,$(UNTANGLE)),--no-untangle) \
   $(if $(filter 0 no false,$(DOUBLETS)),--no-doublet-removal) --pillow-angle $(PILLOW_ANGLE) \
   $(if $(filter 0 no false,$(ROTATIONS)),--no-singularity-rotations) --rotation-quality $(ROTATION_QUALITY) --rotation-travel $(ROTATION_TRAVEL) \

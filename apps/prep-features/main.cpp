@@ -64,6 +64,14 @@ void add_options(CLI::App& app, Paths& p, prep::PrepOptions& o) {
                "without corners, of Euler characteristic 1: a circular plate, a dome), from rim "
                "to rim, whose symmetric QE would be a radial wave with rings of crests (default "
                "on)");
+  app.add_option("--layout-levels", o.layout_levels,
+                 "auto: from " + std::to_string(static_cast<int>(prep::kLayoutLevelMinQuads)) +
+                     " quads asked (--target-quads or the default count) on, lambda for a "
+                     "quarter of them, which subdivide --levels auto refines by one Catmull-Clark "
+                     "level, if the coarser element size drops no curve, corner or part (fewer "
+                     "irregular vertices, a third of the time); 0: lambda for them all")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "0"}));
   app.add_option("--corner-window", o.corner_window,
                  "Keep an angle corner only if the curve turns by more than --corner-angle "
                  "between the points this many local quad edges before and after it, and no "

@@ -76,6 +76,8 @@ void fill_metrics(const PreparedSurface& s, Json& m) {
   m["lambda"] = s.lambda;
   m["lambda_source"] = s.lambda_source;
   m["target_quads"] = s.target_quads;
+  m["requested_quads"] = s.requested_quads;
+  m["layout_levels"] = s.layout_levels;
   m["quad_edge_length"] = std::numbers::pi / std::sqrt(-s.lambda);
   m["density_scale"] = s.density_scale;
   m["density_integral"] = s.density_integral;
@@ -116,6 +118,7 @@ Json parameters_json(const PrepOptions& o, const std::string& mesh_path,
               {"target_quads", optional_number(o.target_quads)},
               {"tube_seams", o.tube_seams},
               {"disk_seams", o.disk_seams},
+              {"layout_levels", o.layout_levels},
               {"refine", o.refine},
               {"refine_mu", o.refine_mu},
               {"max_vertices", o.max_vertices}};

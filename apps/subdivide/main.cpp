@@ -29,7 +29,8 @@ namespace {
 struct Options {
   std::string in, out;
   int resample = 0;               ///< N x N samples per cell; 0 = not asked for
-  int levels = 0;                 ///< Catmull-Clark levels
+  std::string levels_asked = "auto";  ///< --levels: a count, or auto (the prep state's plan)
+  int levels = 0;                     ///< Catmull-Clark levels, resolved from levels_asked
   bool untangle = true;           ///< repair inverted / badly shaped quads locally
   bool doublet_removal = true;    ///< dissolve interior valence-2 vertices of the layout
   bool rotations = true;          ///< rotate layout edges to cancel irregular vertices
@@ -41,6 +42,15 @@ struct Options {
   double align_quality = 0.7;   ///< the same for the slides of curve_align
   double pillow_angle = 180.0;  ///< degrees; a cell alone in a wider sector at a corner is pillowed
 };
+
+/// The Catmull-Clark levels --levels asks for: its count, or for auto the levels prep-features
+/// planned the layout for (manifest `layout_levels`; 0 in a prep state without it).
+int resolve_levels(const std::string& asked, const store::StateReader& param_state) {
+  if (asked != "auto") return std::stoi(asked);
+  const auto prep = param_state.find_upstream("prep-features");
+  if (!prep || !prep->metrics().contains("layout_levels")) return 0;
+  return prep->metrics().at("layout_levels").get<int>();
+}
 
 param::CellParameterisation read_parameterisation(const store::StateReader& s) {
   param::CellParameterisation p;
@@ -179,12 +189,13 @@ void write_outputs(const quadmesh::QuadMesh& m, store::StateWriter& state) {
   state.write_file("quad_inp", "quad.inp", quadmesh::quad_inp(m), "inp");
 }
 
-void run(const Options& o, const std::string& command) {
+void run(Options o, const std::string& command) {
   PhaseTimer timer("subdivide");
   timer.start("read states");
   const store::StateReader param_state(o.in);
   if (param_state.stage() != "param-relax")
     throw InvalidInput(o.in + ": is a " + param_state.stage() + " state, expected param-relax");
+  o.levels = resolve_levels(o.levels_asked, param_state);
   const auto msc = param_state.find_upstream("extract-msc");
   if (!msc) throw InvalidInput(o.in + ": no extract-msc state upstream of it");
   const param::LayoutContext ctx = param::read_layout_context(*msc);
@@ -247,6 +258,7 @@ void run(const Options& o, const std::string& command) {
   store::StateWriter state(o.out, "subdivide", timer, command,
                            store::Json{{"resample", n},
                                        {"levels", o.levels},
+                                       {"levels_asked", o.levels_asked},
                                        {"untangle", o.untangle},
                                        {"doublet_removal", o.doublet_removal},
                                        {"singularity_rotations", o.rotations},
@@ -331,12 +343,19 @@ int main(int argc, char** argv) {
                  "side, N^2 per cell (1: one quad per cell; 0 is the same as 1)")
       ->default_str("1")
       ->check(cli::closed(0, 64, "quads per cell side"));
-  app.add_option("--levels", o.levels,
+  app.add_option("--levels", o.levels_asked,
                  "Catmull-Clark levels after resampling (4^K quads per quad), with crease rules on "
                  "boundary and feature curves and every new vertex projected onto the input "
-                 "surface (curve vertices onto their curve)")
+                 "surface (curve vertices onto their curve), 0 to 6; auto: the levels "
+                 "prep-features planned the layout for (--layout-levels: 1 from 4000 quads asked "
+                 "on, else 0)")
       ->capture_default_str()
-      ->check(cli::closed(0, 6, "levels"));
+      ->check(CLI::Validator(
+          [](std::string& v) -> std::string {
+            if (v == "auto" || (v.size() == 1 && v[0] >= '0' && v[0] <= '6')) return "";
+            return "'" + v + "' is out of range: must be auto or an integer in [0, 6] levels";
+          },
+          "auto or in [0, 6]"));
   app.add_flag("--untangle,!--no-untangle", o.untangle,
                "Move vertices of quads with scaled Jacobian below 0.3 towards the parallelogram "
                "point, projected back onto the input (curve vertices along their curve, corners "

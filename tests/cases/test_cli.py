@@ -24,6 +24,7 @@ OPTIONS = {
         "--refine": None, "--refine-mu": "fraction of the target quad edge",
         "--max-vertices": "vertices", "--repair": None, "--tube-seams": None,
         "--no-tube-seams": None, "--disk-seams": None, "--no-disk-seams": None,
+        "--layout-levels": "Catmull-Clark level",
     },
     "build-operators": {
         "--in": None, "--out": None, "--mass": None,

@@ -163,3 +163,24 @@ FANDISK_CURVES = 35
 FANDISK_CORNERS = 25
 BLOCK_CURVES = 25
 BLOCK_CORNERS = 18
+
+
+def case_large_counts_plan_a_layout_level():
+    # From 4000 quads asked on, lambda is for a quarter of them (subdivide --levels auto refines
+    # that layout once; docs/DESIGN.md "Layout levels"), unless the coarser element size drops a
+    # feature: block's short arc piece (0.073 long) is kept at 6000 quads (edges of 0.041) but
+    # would be pruned at 1500 (0.082), so block is planned at 6000 with no level.
+    _, m, _ = prep("square", "--target-quads", 4096, "--refine", "none")
+    expect_equal((m["layout_levels"], m["target_quads"], m["requested_quads"]), (1, 1024.0, 4096.0),
+                 "square at 4096: levels, layout and asked quads")
+    expect(abs(m["lambda"] + (16 * math.pi) ** 2) < 1e-6 * (16 * math.pi) ** 2,
+           f"square at 4096: lambda {m['lambda']} is that of a 32 x 32 layout")
+    _, m, _ = prep("square", "--target-quads", 4096, "--refine", "none", "--layout-levels", 0)
+    expect_equal((m["layout_levels"], m["target_quads"]), (0, 4096.0), "--layout-levels 0")
+    _, m, _ = prep("square", "--target-quads", 3999, "--refine", "none")
+    expect_equal(m["layout_levels"], 0, "square below 4000 quads")
+    _, m, _ = prep("square", "--lambda", -(32 * math.pi) ** 2, "--refine", "none")
+    expect_equal(m["layout_levels"], 0, "square at a given lambda")
+    _, m, _ = prep("block", "--target-quads", 6000, "--refine", "none")
+    expect_equal(m["layout_levels"], 0, "block at 6000: the layout for 1500 would drop a curve")
+    expect_equal(m["n_short_features_removed"], 0, "block at 6000: nothing pruned")

@@ -774,3 +774,16 @@ def case_round_disk_gets_a_seam():
     expect(r["n_singularities"] <= 25, f"disk: {r['n_singularities']} singularities")
     expect(r["min_scaled_jacobian"] > 0.6, f"disk: min SJ {r['min_scaled_jacobian']}")
     expect(r["max_aspect_ratio"] < 10, f"disk: max aspect ratio {r['max_aspect_ratio']}")
+
+
+def case_square_at_4096_quads_is_a_refined_grid():
+    """The square at 4096 quads asked: prep-features plans the layout for 1024 (a 32 x 32 grid at
+    the eigenvalue -(16 pi)^2) and subdivide's --levels auto refines it once: a 64 x 64 grid."""
+    out, r = pieces_chain("square4096", harness.example("square"), "--target-quads", "4096")
+    expect_equal(metrics(out / "prep")["layout_levels"], 1, "square 4096: planned levels")
+    quad = json.loads((out / "quad" / "manifest.json").read_text())["parameters"]
+    expect_equal((quad["levels_asked"], quad["levels"]), ("auto", 1), "square 4096: levels")
+    expect_equal(r["n_quads"], 4096, "square 4096: quads")
+    expect_equal(r["n_singularities"], 0, "square 4096: singularities")
+    expect(r["min_scaled_jacobian"] > 0.99, f"square 4096: min SJ {r['min_scaled_jacobian']}")
+    expect(r["hausdorff_fraction_of_diagonal"] < 1e-9, "square 4096: on the square")

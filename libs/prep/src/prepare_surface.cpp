@@ -198,6 +198,10 @@ void refuse_unwelded(const Eigen::MatrixXd& V, const std::vector<MeshPart>& part
                      "soup, as some exporters write); --repair merges them");
 }
 
+PreparedSurface prepare_features(const mesh::PolygonSoup& soup, const std::string& label,
+                                 const std::vector<std::array<int, 2>>& user_edges,
+                                 const PrepOptions& o, PhaseTimer* timer);
+
 /// If parts of s are too small for its element size: without --repair (or if every part is),
 /// throws InvalidInput naming the first; with it, prepares the soup again without them, so that
 /// lambda, the density and the normalisation follow the parts that stay, and returns that with
@@ -220,7 +224,7 @@ std::optional<PreparedSurface> without_small_parts(
   int n_faces = 0;
   for (const MeshPart& part : small) n_faces += part.n_faces;
   PreparedSurface again =
-      prepare_surface(without_parts(soup, clean, small), label, user_edges, o, timer);
+      prepare_features(without_parts(soup, clean, small), label, user_edges, o, timer);
   again.n_input_vertices = s.n_input_vertices;
   again.clean_report.input_polygons = s.clean_report.input_polygons;
   again.clean_report.dropped_small_parts += static_cast<std::int64_t>(small.size());
@@ -340,6 +344,8 @@ void validate(const PrepOptions& o) {
   if (!(o.refine_mu > 0.0 && o.refine_mu <= 10.0))
     throw InvalidInput("--refine-mu " + number(o.refine_mu) + ": must be in (0, 10]");
   if (o.max_vertices < 3) throw InvalidInput("--max-vertices must be at least 3");
+  if (o.layout_levels != "auto" && o.layout_levels != "0")
+    throw InvalidInput("--layout-levels '" + o.layout_levels + "': must be auto or 0");
   features::parse_density_spec(o.density);  // throws on a bad spec
 }
 
@@ -350,10 +356,13 @@ double default_target_quads(int n_input_faces, double area, double diagonal) {
   return std::clamp(std::round(std::max(by_faces, by_size)), 50.0, 50000.0);
 }
 
-PreparedSurface prepare_surface(const mesh::PolygonSoup& soup, const std::string& label,
-                                const std::vector<std::array<int, 2>>& user_edges,
-                                const PrepOptions& o, PhaseTimer* timer) {
-  validate(o);
+namespace {
+
+/// Everything before the refinement: the cleaned mesh, its curves and corners after pruning and
+/// seams, the density and lambda.
+PreparedSurface prepare_features(const mesh::PolygonSoup& soup, const std::string& label,
+                                 const std::vector<std::array<int, 2>>& user_edges,
+                                 const PrepOptions& o, PhaseTimer* timer) {
   PreparedSurface s;
   s.n_input_vertices = static_cast<int>(soup.points.size());
 
@@ -390,7 +399,51 @@ PreparedSurface prepare_surface(const mesh::PolygonSoup& soup, const std::string
   // Tubes first: a tube's seam puts a corner on the rim it shares with a disk (a boss's top).
   if (o.tube_seams) s.features = features::add_tube_seams(s.V, s.F, s.features, &s.n_tube_seams);
   if (o.disk_seams) s.features = features::add_disk_seams(s.V, s.F, s.features, &s.n_disk_seams);
+  s.requested_quads = s.target_quads;
+  return s;
+}
 
+/// Whether two preparations of the same soup kept the same curves, corners and parts.
+bool same_features(const PreparedSurface& a, const PreparedSurface& b) {
+  return a.V.rows() == b.V.rows() && a.features.curve_edges == b.features.curve_edges &&
+         a.features.corners == b.features.corners &&
+         a.clean_report.dropped_small_parts == b.clean_report.dropped_small_parts;
+}
+
+/// s prepared for a quarter of its quads, to be refined by one Catmull-Clark level, if
+/// --layout-levels auto asks for that (at least kLayoutLevelMinQuads from a quad count, not
+/// --lambda) and the coarser element size drops no curve, corner or part; else nothing.
+std::optional<PreparedSurface> with_a_layout_level(
+    const mesh::PolygonSoup& soup, const std::string& label,
+    const std::vector<std::array<int, 2>>& user_edges, const PrepOptions& o,
+    const PreparedSurface& s) {
+  if (o.layout_levels != "auto" || o.lambda || s.target_quads < kLayoutLevelMinQuads)
+    return std::nullopt;
+  PrepOptions coarse = o;
+  coarse.target_quads = s.target_quads / 4.0;
+  std::optional<PreparedSurface> c;
+  try {
+    c = prepare_features(soup, label, user_edges, coarse, nullptr);
+  } catch (const InvalidInput&) {  // a part too small for the coarser elements
+    return std::nullopt;
+  }
+  if (!same_features(*c, s)) return std::nullopt;
+  c->lambda_source = s.lambda_source;
+  c->requested_quads = s.target_quads;
+  c->layout_levels = 1;
+  return c;
+}
+
+}  // namespace
+
+PreparedSurface prepare_surface(const mesh::PolygonSoup& soup, const std::string& label,
+                                const std::vector<std::array<int, 2>>& user_edges,
+                                const PrepOptions& o, PhaseTimer* timer) {
+  validate(o);
+  PreparedSurface s = prepare_features(soup, label, user_edges, o, timer);
+  start(timer, "layout levels");
+  if (std::optional<PreparedSurface> c = with_a_layout_level(soup, label, user_edges, o, s))
+    s = std::move(*c);
   start(timer, "refine");
   refine(o, s);
   if (timer) timer->stop();

@@ -36,6 +36,10 @@ struct PrepOptions {
   double min_region_quads = 0.5;         ///< --min-region-quads, local quad areas; 0 off
   bool tube_seams = true;                ///< --tube-seams / --no-tube-seams (symmetry_seams.hpp)
   bool disk_seams = true;                ///< --disk-seams / --no-disk-seams (symmetry_seams.hpp)
+  /// --layout-levels: "auto" plans one Catmull-Clark level (lambda for a quarter of the quads)
+  /// when at least kLayoutLevelMinQuads are asked for and the coarser layout keeps every curve,
+  /// corner and part; "0" never (docs/DESIGN.md "Layout levels")
+  std::string layout_levels = "auto";
   std::string density = "uniform";       ///< --density spec (features::parse_density_spec)
   std::optional<double> lambda;          ///< --lambda, negative
   std::optional<double> target_quads;    ///< --target-quads, positive
@@ -51,6 +55,11 @@ struct PrepOptions {
 /// angle below kSliverAngleDeg degrees (docs/DESIGN.md "Remeshing slivers").
 inline constexpr double kSliverAreaFraction = 0.10;
 inline constexpr double kSliverAngleDeg = 10.0;
+/// --layout-levels auto plans a Catmull-Clark level from this many asked quads on: measured on
+/// fandisk, at 4,000 the layout for 1,000 refined once has 53 irregular vertices against 127 at
+/// one quad per cell, at a third of the time (docs/DESIGN.md "Layout levels").
+inline constexpr double kLayoutLevelMinQuads = 4000.0;
+
 /// The remeshing's target edge, as a fraction of the bisection threshold at the smallest density
 /// (isotropic remeshing leaves edges between 0.8 and 4/3 of its target).
 inline constexpr double kRemeshEdgeFraction = 0.75;
@@ -89,6 +98,8 @@ struct PreparedSurface {
   double lambda = 0.0;                           ///< the wave number used by later stages
   std::string lambda_source;                     ///< "lambda", "target-quads" or "default"
   double target_quads = 0.0;                     ///< the quad count lambda corresponds to
+  double requested_quads = 0.0;  ///< the quad count asked for (target_quads x 4^layout_levels)
+  int layout_levels = 0;         ///< Catmull-Clark levels subdivide's --levels auto applies
   double density_scale = 1.0;                    ///< factor applied so min r = 1
   double density_integral = 0.0;                 ///< integral of r dA on the normalised surface
   int n_input_vertices = 0;                      ///< vertices in the input file
