@@ -28,14 +28,14 @@ namespace {
 
 struct Options {
   std::string in, out;
-  int resample = 0;               ///< N x N samples per cell; 0 = not asked for
+  int resample = 0;                   ///< N x N samples per cell; 0 = not asked for
   std::string levels_asked = "auto";  ///< --levels: a count, or auto (the prep state's plan)
   int levels = 0;                     ///< Catmull-Clark levels, resolved from levels_asked
-  bool untangle = true;           ///< repair inverted / badly shaped quads locally
-  bool doublet_removal = true;    ///< dissolve interior valence-2 vertices of the layout
-  bool rotations = true;          ///< rotate layout edges to cancel irregular vertices
-  double rotation_quality = 0.3;  ///< ... keeping the quads near them at least this good
-  int rotation_travel = 6;        ///< rotations per sequence of the longer search (0: none)
+  bool untangle = true;               ///< repair inverted / badly shaped quads locally
+  bool doublet_removal = true;        ///< dissolve interior valence-2 vertices of the layout
+  bool rotations = true;              ///< rotate layout edges to cancel irregular vertices
+  double rotation_quality = 0.3;      ///< ... keeping the quads near them at least this good
+  int rotation_travel = 6;            ///< rotations per sequence of the longer search (0: none)
   bool curve_align = true;      ///< slide curve vertices onto the curves' bends (feature alignment)
   bool chord_balance = true;    ///< slide curve vertices along their curves to shorten chord gaps
   double chord_quality = 0.5;   ///< ... keeping every quad at min(its scaled Jacobian, this)

@@ -133,7 +133,8 @@ std::vector<int> tube_seam(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
 }
 
 /// The vertex of `candidates` farthest from p (ties to the smaller index).
-int farthest_from(const Eigen::MatrixXd& V, std::vector<int> candidates, const Eigen::RowVector3d& p) {
+int farthest_from(const Eigen::MatrixXd& V, std::vector<int> candidates,
+                  const Eigen::RowVector3d& p) {
   std::sort(candidates.begin(), candidates.end());
   int best = candidates.front();
   double best_distance = -1.0;

@@ -106,8 +106,8 @@ TEST_CASE("add_disk_seams: a round disk gets one seam across it, from rim to rim
 
 TEST_CASE("add_disk_seams: an ellipse's seam is its major axis, a dome's runs over the top") {
   const Mesh ellipse = polar_disk(2.0, 1.0, 12, 64);
-  const FeatureGraph e = add_disk_seams(ellipse.V, ellipse.F,
-                                        detect_features(ellipse.V, ellipse.F, FeatureOptions{}));
+  const FeatureGraph e =
+      add_disk_seams(ellipse.V, ellipse.F, detect_features(ellipse.V, ellipse.F, FeatureOptions{}));
   REQUIRE(e.corners.size() == 2);
   for (int v : e.corners) CHECK(std::abs(ellipse.V(v, 0)) > 1.99);
 

@@ -16,8 +16,8 @@
 #include "specquad/features/feature_graph.hpp"
 #include "specquad/features/prune_features.hpp"
 #include "specquad/features/refine.hpp"
-#include "specquad/features/thin_corners.hpp"
 #include "specquad/features/symmetry_seams.hpp"
+#include "specquad/features/thin_corners.hpp"
 #include "specquad/mesh/clean_mesh.hpp"
 #include "specquad/mesh/normalise.hpp"
 
@@ -40,9 +40,9 @@ struct PrepOptions {
   /// when at least kLayoutLevelMinQuads are asked for and the coarser layout keeps every curve,
   /// corner and part; "0" never (docs/DESIGN.md "Layout levels")
   std::string layout_levels = "auto";
-  std::string density = "uniform";       ///< --density spec (features::parse_density_spec)
-  std::optional<double> lambda;          ///< --lambda, negative
-  std::optional<double> target_quads;    ///< --target-quads, positive
+  std::string density = "uniform";     ///< --density spec (features::parse_density_spec)
+  std::optional<double> lambda;        ///< --lambda, negative
+  std::optional<double> target_quads;  ///< --target-quads, positive
   /// --refine: auto (remesh first if more than kSliverAreaFraction of the area is in
   /// triangles with an angle below kSliverAngleDeg, then bisect), bisect, remesh (always
   /// remesh first) or none
@@ -98,12 +98,12 @@ struct PreparedSurface {
   double lambda = 0.0;                           ///< the wave number used by later stages
   std::string lambda_source;                     ///< "lambda", "target-quads" or "default"
   double target_quads = 0.0;                     ///< the quad count lambda corresponds to
-  double requested_quads = 0.0;  ///< the quad count asked for (target_quads x 4^layout_levels)
-  int layout_levels = 0;         ///< Catmull-Clark levels subdivide's --levels auto applies
-  double density_scale = 1.0;                    ///< factor applied so min r = 1
-  double density_integral = 0.0;                 ///< integral of r dA on the normalised surface
-  int n_input_vertices = 0;                      ///< vertices in the input file
-  int refined_from_vertices = 0;                 ///< #V before refinement (after cleaning)
+  double requested_quads = 0.0;   ///< the quad count asked for (target_quads x 4^layout_levels)
+  int layout_levels = 0;          ///< Catmull-Clark levels subdivide's --levels auto applies
+  double density_scale = 1.0;     ///< factor applied so min r = 1
+  double density_integral = 0.0;  ///< integral of r dA on the normalised surface
+  int n_input_vertices = 0;       ///< vertices in the input file
+  int refined_from_vertices = 0;  ///< #V before refinement (after cleaning)
   int refined_from_faces = 0;
   std::string refine_method = "none";  ///< "bisection", "remeshing and bisection" or "none"
   double sliver_area_fraction = 0.0;   ///< area fraction in slivers before refinement
