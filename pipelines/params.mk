@@ -53,7 +53,8 @@ VIB_STEP_TOL ?= 0.1
 RELAX ?= 1
 # subdivide: SUBDIV=K Catmull-Clark levels (4^K quads per cell of the layout for QUADS);
 # SUBDIV=auto: QUADS is the final count, and from 4000 on the layout is for a quarter of it,
-# refined once, where that drops no feature (prep-features --layout-levels auto);
+# refined once (from 16000 a sixteenth, twice, ...), where that drops no feature
+# (prep-features --layout-levels auto);
 # RESAMPLE=N an N x N grid per cell (with it, auto plans no level)
 SUBDIV ?= auto
 RESAMPLE ?= 1

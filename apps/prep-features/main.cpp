@@ -68,8 +68,9 @@ void add_options(CLI::App& app, Paths& p, prep::PrepOptions& o) {
                  "auto: from " + std::to_string(static_cast<int>(prep::kLayoutLevelMinQuads)) +
                      " quads asked (--target-quads or the default count) on, lambda for a "
                      "quarter of them, which subdivide --levels auto refines by one Catmull-Clark "
-                     "level, if the coarser element size drops no curve, corner or part (fewer "
-                     "irregular vertices, a third of the time); 0: lambda for them all")
+                     "level (a sixteenth and two levels from 4 times as many, and so on), if the "
+                     "coarser element size drops no curve, corner or part (fewer irregular "
+                     "vertices, a third of the time); 0: lambda for them all")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "0"}));
   app.add_option("--corner-window", o.corner_window,

@@ -348,7 +348,7 @@ int main(int argc, char** argv) {
                  "boundary and feature curves and every new vertex projected onto the input "
                  "surface (curve vertices onto their curve), 0 to 6; auto: the levels "
                  "prep-features planned the layout for (--layout-levels: 1 from 4000 quads asked "
-                 "on, else 0)")
+                 "on, 2 from 16000, ...; else 0)")
       ->capture_default_str()
       ->check(CLI::Validator(
           [](std::string& v) -> std::string {

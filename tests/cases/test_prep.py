@@ -175,6 +175,8 @@ def case_large_counts_plan_a_layout_level():
                  "square at 4096: levels, layout and asked quads")
     expect(abs(m["lambda"] + (16 * math.pi) ** 2) < 1e-6 * (16 * math.pi) ** 2,
            f"square at 4096: lambda {m['lambda']} is that of a 32 x 32 layout")
+    _, m, _ = prep("square", "--target-quads", 16384, "--refine", "none")
+    expect_equal((m["layout_levels"], m["target_quads"]), (2, 1024.0), "square at 16384: two levels")
     _, m, _ = prep("square", "--target-quads", 4096, "--refine", "none", "--layout-levels", 0)
     expect_equal((m["layout_levels"], m["target_quads"]), (0, 4096.0), "--layout-levels 0")
     _, m, _ = prep("square", "--target-quads", 3999, "--refine", "none")

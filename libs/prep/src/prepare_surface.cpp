@@ -410,28 +410,33 @@ bool same_features(const PreparedSurface& a, const PreparedSurface& b) {
          a.clean_report.dropped_small_parts == b.clean_report.dropped_small_parts;
 }
 
-/// s prepared for a quarter of its quads, to be refined by one Catmull-Clark level, if
-/// --layout-levels auto asks for that (at least kLayoutLevelMinQuads from a quad count, not
-/// --lambda) and the coarser element size drops no curve, corner or part; else nothing.
-std::optional<PreparedSurface> with_a_layout_level(
+/// s prepared for 1/4^K of its quads, to be refined by K Catmull-Clark levels, if --layout-levels
+/// auto asks for that (a quad count, not --lambda): the most levels that leave the layout at
+/// least kLayoutLevelMinQuads / 4 quads and whose coarser element size drops no curve, corner or
+/// part; nothing if there are none.
+std::optional<PreparedSurface> with_layout_levels(
     const mesh::PolygonSoup& soup, const std::string& label,
     const std::vector<std::array<int, 2>>& user_edges, const PrepOptions& o,
     const PreparedSurface& s) {
-  if (o.layout_levels != "auto" || o.lambda || s.target_quads < kLayoutLevelMinQuads)
-    return std::nullopt;
-  PrepOptions coarse = o;
-  coarse.target_quads = s.target_quads / 4.0;
-  std::optional<PreparedSurface> c;
-  try {
-    c = prepare_features(soup, label, user_edges, coarse, nullptr);
-  } catch (const InvalidInput&) {  // a part too small for the coarser elements
-    return std::nullopt;
+  if (o.layout_levels != "auto" || o.lambda) return std::nullopt;
+  int most = 0;
+  while (s.target_quads / std::pow(4.0, most + 1) >= kLayoutLevelMinQuads / 4.0) ++most;
+  for (int levels = most; levels >= 1; --levels) {
+    PrepOptions coarse = o;
+    coarse.target_quads = s.target_quads / std::pow(4.0, levels);
+    std::optional<PreparedSurface> c;
+    try {
+      c = prepare_features(soup, label, user_edges, coarse, nullptr);
+    } catch (const InvalidInput&) {  // a part too small for the coarser elements
+      continue;
+    }
+    if (!same_features(*c, s)) continue;
+    c->lambda_source = s.lambda_source;
+    c->requested_quads = s.target_quads;
+    c->layout_levels = levels;
+    return c;
   }
-  if (!same_features(*c, s)) return std::nullopt;
-  c->lambda_source = s.lambda_source;
-  c->requested_quads = s.target_quads;
-  c->layout_levels = 1;
-  return c;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -442,7 +447,7 @@ PreparedSurface prepare_surface(const mesh::PolygonSoup& soup, const std::string
   validate(o);
   PreparedSurface s = prepare_features(soup, label, user_edges, o, timer);
   start(timer, "layout levels");
-  if (std::optional<PreparedSurface> c = with_a_layout_level(soup, label, user_edges, o, s))
+  if (std::optional<PreparedSurface> c = with_layout_levels(soup, label, user_edges, o, s))
     s = std::move(*c);
   start(timer, "refine");
   refine(o, s);

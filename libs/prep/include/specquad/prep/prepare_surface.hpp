@@ -36,9 +36,9 @@ struct PrepOptions {
   double min_region_quads = 0.5;         ///< --min-region-quads, local quad areas; 0 off
   bool tube_seams = true;                ///< --tube-seams / --no-tube-seams (symmetry_seams.hpp)
   bool disk_seams = true;                ///< --disk-seams / --no-disk-seams (symmetry_seams.hpp)
-  /// --layout-levels: "auto" plans one Catmull-Clark level (lambda for a quarter of the quads)
-  /// when at least kLayoutLevelMinQuads are asked for and the coarser layout keeps every curve,
-  /// corner and part; "0" never (docs/DESIGN.md "Layout levels")
+  /// --layout-levels: "auto" plans Catmull-Clark levels K (lambda for 1/4^K of the quads), one
+  /// from kLayoutLevelMinQuads asked on and one more at every factor 4, as far as the coarser
+  /// layout keeps every curve, corner and part; "0" never (docs/DESIGN.md "Layout levels")
   std::string layout_levels = "auto";
   std::string density = "uniform";     ///< --density spec (features::parse_density_spec)
   std::optional<double> lambda;        ///< --lambda, negative
@@ -55,9 +55,10 @@ struct PrepOptions {
 /// angle below kSliverAngleDeg degrees (docs/DESIGN.md "Remeshing slivers").
 inline constexpr double kSliverAreaFraction = 0.10;
 inline constexpr double kSliverAngleDeg = 10.0;
-/// --layout-levels auto plans a Catmull-Clark level from this many asked quads on: measured on
-/// fandisk, at 4,000 the layout for 1,000 refined once has 53 irregular vertices against 127 at
-/// one quad per cell, at a third of the time (docs/DESIGN.md "Layout levels").
+/// --layout-levels auto plans a Catmull-Clark level from this many asked quads on, and another
+/// at every further factor 4 (the layout keeps at least a quarter of this): measured on fandisk,
+/// at 4,000 the layout for 1,000 refined once has 53 irregular vertices against 127 at one quad
+/// per cell, at 16,000 refined twice 53 against 127 at one level (docs/DESIGN.md "Layout levels").
 inline constexpr double kLayoutLevelMinQuads = 4000.0;
 
 /// The remeshing's target edge, as a fraction of the bisection threshold at the smallest density
