@@ -414,10 +414,10 @@ bool same_features(const PreparedSurface& a, const PreparedSurface& b) {
 /// auto asks for that (a quad count, not --lambda): the most levels that leave the layout at
 /// least kLayoutLevelMinQuads / 4 quads and whose coarser element size drops no curve, corner or
 /// part; nothing if there are none.
-std::optional<PreparedSurface> with_layout_levels(
-    const mesh::PolygonSoup& soup, const std::string& label,
-    const std::vector<std::array<int, 2>>& user_edges, const PrepOptions& o,
-    const PreparedSurface& s) {
+std::optional<PreparedSurface> with_layout_levels(const mesh::PolygonSoup& soup,
+                                                  const std::string& label,
+                                                  const std::vector<std::array<int, 2>>& user_edges,
+                                                  const PrepOptions& o, const PreparedSurface& s) {
   if (o.layout_levels != "auto" || o.lambda) return std::nullopt;
   int most = 0;
   while (s.target_quads / std::pow(4.0, most + 1) >= kLayoutLevelMinQuads / 4.0) ++most;
