@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -62,56 +63,90 @@ int euler_characteristic(const Eigen::MatrixXi& F, const std::vector<int>& faces
   return mesh::euler_characteristic(region, n_vertices);
 }
 
-/// The shortest chain of interior edges of `faces` (both sides in the region, no curve edge) from
-/// a vertex of `sources` to one with `target[v]` set, through vertices on no curve, as a vertex
-/// list from the target back to its source; empty if there is none. Dijkstra on edge lengths;
-/// among equal distances the smaller vertex index is settled first.
-std::vector<int> shortest_seam(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
-                               const mesh::EdgeTopology& topo, const std::vector<int>& curve,
-                               const FeatureGraph& g, const std::vector<int>& faces,
-                               const std::vector<int>& sources, const std::vector<char>& target) {
+/// The interior edges of a region (both sides in it, no curve edge) as an adjacency list with
+/// edge lengths, and which vertices lie on a curve.
+struct RegionGraph {
+  std::vector<std::vector<std::pair<int, double>>> next;
+  std::vector<char> on_curve;
+};
+
+RegionGraph region_graph(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
+                         const mesh::EdgeTopology& topo, const std::vector<int>& curve,
+                         const FeatureGraph& g, const std::vector<int>& faces) {
   const int n = static_cast<int>(V.rows());
+  RegionGraph graph;
+  graph.next.resize(static_cast<std::size_t>(n));
+  graph.on_curve.resize(static_cast<std::size_t>(n));
+  for (int v = 0; v < n; ++v)
+    graph.on_curve[v] = g.vertex_tag[v] != static_cast<std::uint8_t>(VertexTag::Interior);
   std::vector<char> in_region(static_cast<std::size_t>(F.rows()), 0);
   for (int f : faces) in_region[f] = 1;
-  std::vector<std::vector<std::pair<int, double>>> next(static_cast<std::size_t>(n));
   for (Eigen::Index e = 0; e < topo.E.rows(); ++e) {
     const int a = topo.EF(e, 0), b = topo.EF(e, 1);
     if (curve[e] >= 0 || b < 0 || !in_region[a] || !in_region[b]) continue;
     const int u = topo.E(e, 0), w = topo.E(e, 1);
     const double length = (V.row(u) - V.row(w)).norm();
-    next[u].emplace_back(w, length);
-    next[w].emplace_back(u, length);
+    graph.next[u].emplace_back(w, length);
+    graph.next[w].emplace_back(u, length);
   }
-  std::vector<double> distance(static_cast<std::size_t>(n),
-                               std::numeric_limits<double>::infinity());
-  std::vector<int> previous(static_cast<std::size_t>(n), -1);
+  return graph;
+}
+
+/// Dijkstra on edge lengths from `sources` through vertices on no curve (a seam crosses no
+/// other curve) and not `blocked`, stopping at the first vertex with `target` set (none: every
+/// vertex). Among equal distances the smaller vertex index is settled first.
+struct ShortestPaths {
+  std::vector<double> distance;
+  std::vector<int> previous;
+  int reached = -1;  ///< the target settled, or -1
+
+  /// The chain from `reached` back to its source; empty if no target was reached.
+  std::vector<int> chain() const {
+    if (reached < 0) return {};
+    std::vector<int> out{reached};
+    while (previous[out.back()] >= 0) out.push_back(previous[out.back()]);
+    return out;
+  }
+};
+
+ShortestPaths shortest_paths(const RegionGraph& graph, const std::vector<int>& sources,
+                             const std::vector<char>& target, const std::vector<char>& blocked) {
+  const std::size_t n = graph.next.size();
+  ShortestPaths out;
+  out.distance.assign(n, std::numeric_limits<double>::infinity());
+  out.previous.assign(n, -1);
   using Entry = std::pair<double, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
   for (int v : sources) {
-    distance[v] = 0.0;
+    out.distance[v] = 0.0;
     queue.emplace(0.0, v);
   }
-  const auto on_curve = [&](int v) {
-    return g.vertex_tag[v] != static_cast<std::uint8_t>(VertexTag::Interior);
-  };
   while (!queue.empty()) {
     const auto [d, v] = queue.top();
     queue.pop();
-    if (d > distance[v]) continue;
-    if (target[v]) {
-      std::vector<int> chain{v};
-      while (previous[chain.back()] >= 0) chain.push_back(previous[chain.back()]);
-      return chain;
+    if (d > out.distance[v]) continue;
+    if (!target.empty() && target[v]) {
+      out.reached = v;
+      return out;
     }
-    if (d > 0.0 && on_curve(v)) continue;  // a seam crosses no other curve
-    for (const auto& [w, length] : next[v])
-      if (d + length < distance[w]) {
-        distance[w] = d + length;
-        previous[w] = v;
-        queue.emplace(distance[w], w);
+    if (d > 0.0 && graph.on_curve[v]) continue;
+    for (const auto& [w, length] : graph.next[v])
+      if (d + length < out.distance[w] && (blocked.empty() || !blocked[w])) {
+        out.distance[w] = d + length;
+        out.previous[w] = v;
+        queue.emplace(out.distance[w], w);
       }
   }
-  return {};
+  return out;
+}
+
+/// The shortest chain of the region's interior edges from a vertex of `sources` to one with
+/// `target[v]` set, through vertices on no curve (and not `blocked`), as a vertex list from the
+/// target back to its source; empty if there is none.
+std::vector<int> shortest_seam(const RegionGraph& graph, const std::vector<int>& sources,
+                               const std::vector<char>& target,
+                               const std::vector<char>& blocked = {}) {
+  return shortest_paths(graph, sources, target, blocked).chain();
 }
 
 /// The vertices of a closed curve, without the repeated first one.
@@ -129,7 +164,7 @@ std::vector<int> tube_seam(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   if (euler_characteristic(F, r.faces, static_cast<int>(V.rows())) != 0) return {};
   std::vector<char> target(static_cast<std::size_t>(V.rows()), 0);
   for (int v : loop_vertices(g, b)) target[v] = 1;
-  return shortest_seam(V, F, topo, curve, g, r.faces, loop_vertices(g, a), target);
+  return shortest_seam(region_graph(V, F, topo, curve, g, r.faces), loop_vertices(g, a), target);
 }
 
 /// The vertex of `candidates` farthest from p (ties to the smaller index).
@@ -168,9 +203,36 @@ std::vector<int> disk_seam(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
   const int a = farthest_from(V, rim, centroid);
   const int b = farthest_from(V, rim, V.row(a));
   if (a == b) return {};
-  std::vector<char> target(static_cast<std::size_t>(V.rows()), 0);
-  target[b] = 1;
-  return shortest_seam(V, F, topo, curve, g, r.faces, {a}, target);
+  const RegionGraph graph = region_graph(V, F, topo, curve, g, r.faces);
+  // Through the vertex farthest from the rim (the disk's centre, a dome's top): the shortest
+  // chain from a to b alone can run around the rim, a row of edges inside it (a test tube).
+  const ShortestPaths from_rim = shortest_paths(graph, rim, {}, {});
+  int centre = -1;
+  for (int f : r.faces)
+    for (int k = 0; k < 3; ++k) {
+      const int v = F(f, k);
+      if (graph.on_curve[v] || !std::isfinite(from_rim.distance[v])) continue;
+      if (centre < 0 || from_rim.distance[v] > from_rim.distance[centre] ||
+          (from_rim.distance[v] == from_rim.distance[centre] && v < centre))
+        centre = v;
+    }
+  const auto only = [&](int v) {
+    std::vector<char> mask(static_cast<std::size_t>(V.rows()), 0);
+    mask[v] = 1;
+    return mask;
+  };
+  if (centre >= 0) {
+    const std::vector<int> to_centre = shortest_seam(graph, {a}, only(centre));  // centre .. a
+    std::vector<char> blocked(static_cast<std::size_t>(V.rows()), 0);
+    for (int v : to_centre) blocked[v] = v != centre;
+    const std::vector<int> to_b = shortest_seam(graph, {centre}, only(b), blocked);  // b .. centre
+    if (!to_centre.empty() && !to_b.empty()) {
+      std::vector<int> seam = to_b;
+      seam.insert(seam.end(), to_centre.begin() + 1, to_centre.end());
+      return seam;
+    }
+  }
+  return shortest_seam(graph, {a}, only(b));
 }
 
 /// g with the given seams added as feature curves, their ends made corners.

@@ -122,6 +122,45 @@ TEST_CASE("add_disk_seams: an ellipse's seam is its major axis, a dome's runs ov
   CHECK(feature_length(dome, d) < 3.3);
 }
 
+TEST_CASE("add_disk_seams: a test tube's seam runs over its top, not around its rim") {
+  // A hemisphere on an open cylinder of height 1.5: the half rim (pi) is shorter than the way
+  // over the top (pi + 3), so the shortest chain between the seam's ends would hug the rim.
+  const int nu = 64, nv = 40;
+  Mesh m;
+  m.V.resize(nu * nv + 1, 3);
+  const double height = 1.5, length = height + std::numbers::pi / 2;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const double s = length * j / nv, t = 2 * std::numbers::pi * i / nu;
+      const double r = s < height ? 1.0 : std::cos(s - height);
+      const double z = s < height ? s : height + std::sin(s - height);
+      m.V.row(i * nv + j) << r * std::cos(t), r * std::sin(t), z;
+    }
+  m.V.row(nu * nv) << 0, 0, height + 1;  // the pole
+  std::vector<Eigen::RowVector3i> faces;
+  for (int i = 0; i < nu; ++i) {
+    const int i1 = (i + 1) % nu;
+    for (int j = 0; j + 1 < nv; ++j) {
+      const int a = i * nv + j, b = i1 * nv + j;
+      faces.emplace_back(a, b, b + 1);
+      faces.emplace_back(a, b + 1, a + 1);
+    }
+    faces.emplace_back(i * nv + nv - 1, i1 * nv + nv - 1, nu * nv);
+  }
+  m.F.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (std::size_t f = 0; f < faces.size(); ++f) m.F.row(static_cast<Eigen::Index>(f)) = faces[f];
+  int n_seams = -1;
+  const FeatureGraph seamed =
+      add_disk_seams(m.V, m.F, detect_features(m.V, m.F, FeatureOptions{}), &n_seams);
+  REQUIRE(n_seams == 1);
+  double top = 0.0;
+  for (Eigen::Index e = 0; e < seamed.curve_edges.rows(); ++e)
+    if (seamed.edge_kind[e] == CurveKind::Feature)
+      top = std::max(top, m.V(seamed.curve_edges(e, 0), 2));
+  CHECK(top > height + 0.9);
+  CHECK(feature_length(m, seamed) > 5.5);  // up, over and down: about 2 x 1.5 + pi
+}
+
 TEST_CASE("add_disk_seams: not on a tube, a square or a closed surface") {
   int n_seams = -1;
   const Mesh tube = open_cylinder(40, 10);

@@ -29,10 +29,12 @@ FeatureGraph add_tube_seams(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
 /// The feature graph g of (V, F) with a seam added across every round disk: a region of Euler
 /// characteristic 1 whose border is exactly one closed curve without a corner. The seam runs from
 /// the rim vertex farthest from the rim's centroid (a) to the rim vertex farthest from a (b),
-/// both Euclidean in V's units, ties to the smaller index: a diameter of a circle, the major axis
-/// of an ellipse. It is the shortest chain of the region's interior edges from a to b through
-/// vertices on no curve (Dijkstra on edge lengths); a and b become corners. Otherwise as
-/// add_tube_seams.
+/// both Euclidean in V's units, ties to the smaller index, through the interior vertex farthest
+/// from the rim along the region's edges (c): the shortest chain of interior edges from a to c,
+/// then from c to b off the first, through vertices on no curve (Dijkstra on edge lengths; the
+/// shortest chain from a to b if that fails). A diameter of a circle, the major axis of an
+/// ellipse, a meridian over a dome or a test tube (whose shortest chain from a to b would run
+/// around the rim). a and b become corners. Otherwise as add_tube_seams.
 FeatureGraph add_disk_seams(const Eigen::MatrixXd& V, const Eigen::MatrixXi& F,
                             const FeatureGraph& g, int* n_seams = nullptr);
 
