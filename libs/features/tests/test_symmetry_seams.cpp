@@ -40,6 +40,13 @@ Mesh open_cylinder(int nu, int nv) {
   return m;
 }
 
+/// The #F x 3 matrix of a list of triangles.
+Eigen::MatrixXi face_matrix(const std::vector<Eigen::RowVector3i>& faces) {
+  Eigen::MatrixXi F(static_cast<Eigen::Index>(faces.size()), 3);
+  for (std::size_t f = 0; f < faces.size(); ++f) F.row(static_cast<Eigen::Index>(f)) = faces[f];
+  return F;
+}
+
 /// A polar grid of the ellipse x^2/a^2 + y^2/b^2 <= 1 (a dome z = h (1 - rho^2) over it if h > 0):
 /// nr rings of nt vertices around a centre vertex.
 Mesh polar_disk(double a, double b, int nr, int nt, double h = 0.0) {
@@ -60,8 +67,7 @@ Mesh polar_disk(double a, double b, int nr, int nt, double h = 0.0) {
       faces.emplace_back(at(i, j), at(i + 1, j), at(i + 1, j + 1));
       faces.emplace_back(at(i, j), at(i + 1, j + 1), at(i, j + 1));
     }
-  m.F.resize(static_cast<Eigen::Index>(faces.size()), 3);
-  for (std::size_t f = 0; f < faces.size(); ++f) m.F.row(static_cast<Eigen::Index>(f)) = faces[f];
+  m.F = face_matrix(faces);
   return m;
 }
 
@@ -147,8 +153,7 @@ TEST_CASE("add_disk_seams: a test tube's seam runs over its top, not around its 
     }
     faces.emplace_back(i * nv + nv - 1, i1 * nv + nv - 1, nu * nv);
   }
-  m.F.resize(static_cast<Eigen::Index>(faces.size()), 3);
-  for (std::size_t f = 0; f < faces.size(); ++f) m.F.row(static_cast<Eigen::Index>(f)) = faces[f];
+  m.F = face_matrix(faces);
   int n_seams = -1;
   const FeatureGraph seamed =
       add_disk_seams(m.V, m.F, detect_features(m.V, m.F, FeatureOptions{}), &n_seams);
