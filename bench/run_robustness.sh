@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Simple inputs a user may give INPUT= that the examples do not cover (scripts/make_shapes.py:
 # a 12-triangle cube, a 2-triangle square, a 20 x 1 strip, an open cylinder, a torus, a UV sphere,
-# a capsule, a hemisphere, a Moebius strip, a coarse closed cylinder, a fan of a disk), each through the whole pipeline with the defaults (no QUADS), and a Markdown
+# a capsule, a test tube, a hemisphere, a Moebius strip, a coarse closed cylinder, a fan of a disk), each through the whole pipeline with the defaults (no QUADS), and a Markdown
 # table for bench/RESULTS.md: exit status, wall time, warnings printed, and mesh-report's figures.
 #   bench/run_robustness.sh [SHAPE...]      (default: every shape)
 # Environment: BENCH_OUT (default bench/out-robustness), PIPELINE_ARGS (extra make variables).
@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 out="${BENCH_OUT:-bench/out-robustness}"
 make -f Makefile.pipeline build >/dev/null || exit 1
 /usr/bin/python3 scripts/make_shapes.py --out "$out/shapes"
-shapes=("$@"); [ $# -gt 0 ] || shapes=(cube12 two_triangles strip20x1 cylinder_open torus uvsphere capsule dome mobius can fan_disk)
+shapes=("$@"); [ $# -gt 0 ] || shapes=(cube12 two_triangles strip20x1 cylinder_open torus uvsphere capsule testtube dome mobius can fan_disk)
 read -r -a extra <<< "${PIPELINE_ARGS:-}"
 echo "| input | exit | wall s | warnings | quads | singularities | inverted | min SJ | max aspect | Hausdorff % diag | feature alignment | error |"
 echo "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|"

@@ -14,6 +14,8 @@ mobius         a Moebius strip (not orientable: must be refused)
 fan_disk       the unit disk as a fan of 64 slivers around its centre (a round disk: symmetric)
 capsule        a cylinder of radius 1 and height 2 with hemispherical ends, 64 x 48, its poles
                welded (closed, no features, a surface of revolution with poles)
+testtube       a unit hemisphere on an open cylinder of height 1.5, 64 x 40, its pole welded (a
+               round disk taller than a hemisphere)
 dome           a unit hemisphere, 60 x 15, its pole welded (a round disk that is not flat)
 can            a closed cylinder, radius 1, height 3, as a coarse CAD export: a 32-gon prism,
                its caps fans of slivers (128 triangles)
@@ -103,6 +105,17 @@ def capsule(nu=64, nv=48):
     return welded(*grid(nu, nv, point, True))
 
 
+def testtube(nu=64, nv=40, height=1.5):
+    length = height + math.pi / 2
+
+    def point(u, v):
+        s, t = v * length, 2 * math.pi * u
+        r, z = (1.0, s) if s < height else (math.cos(s - height), height + math.sin(s - height))
+        return (r * math.cos(t), r * math.sin(t), z)
+
+    return welded(*grid(nu, nv, point, True))
+
+
 def can(n=32, height=3.0):
     V = [(math.cos(2 * math.pi * i / n), math.sin(2 * math.pi * i / n), z)
          for z in (0.0, height) for i in range(n)] + [(0.0, 0.0, 0.0), (0.0, 0.0, height)]
@@ -127,6 +140,7 @@ SHAPES = {
         math.cos(2 * math.pi * u) * math.sin(math.pi * v),
         math.sin(2 * math.pi * u) * math.sin(math.pi * v), math.cos(math.pi * v)), True)),
     "capsule": capsule,
+    "testtube": testtube,
     "dome": lambda: welded(*grid(60, 15, lambda u, v: (
         math.cos(2 * math.pi * u) * math.sin(math.pi * v / 2),
         math.sin(2 * math.pi * u) * math.sin(math.pi * v / 2), math.cos(math.pi * v / 2)), True)),
